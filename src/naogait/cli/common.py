@@ -1,0 +1,100 @@
+"""Shared CLI plumbing: one-line errors, atomic file writes, joint-angle arguments."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any, NoReturn
+
+import numpy as np
+
+from naogait.errors import NaogaitError, ParameterError
+from naogait.model import constants as c
+from naogait.model.posture import from_dict, posture
+
+
+class UsageError(NaogaitError):
+    """A malformed command line."""
+
+
+class Parser(argparse.ArgumentParser):
+    """ArgumentParser whose errors are one line and exit code 2 (no usage dump)."""
+
+    def error(self, message: str) -> NoReturn:
+        where = self.prog.removeprefix("naogait").strip()
+        raise UsageError(f"{where + ': ' if where else ''}{message} (see --help)")
+
+
+def write_atomic(path: str | os.PathLike[str], text: str) -> Path:
+    """Write ``text`` to ``path`` through a temporary file and a rename: never half written."""
+    dest = Path(path)
+    if dest.parent and not dest.parent.exists():
+        raise ParameterError("output", str(dest), "its directory does not exist")
+    fd, tmp = tempfile.mkstemp(dir=dest.parent or ".", prefix=f".{dest.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+        os.replace(tmp, dest)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return dest
+
+
+def _finite(obj: Any) -> Any:
+    if isinstance(obj, float) and not math.isfinite(obj):
+        raise ValueError(f"refusing to write a non-finite number ({obj}) to JSON")
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_finite(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return _finite(obj.tolist())
+    if isinstance(obj, np.floating | np.integer):
+        return _finite(obj.item())
+    return obj
+
+
+def to_json(obj: Any) -> str:
+    """JSON text of ``obj`` (numpy arrays as lists); NaN or inf are a bug, never written."""
+    return json.dumps(_finite(obj), indent=2, allow_nan=False)
+
+
+def add_posture_args(p: argparse.ArgumentParser) -> None:
+    """--posture NAME and --set JOINT=VALUE ... [--deg]."""
+    p.add_argument("--posture", default="walk_init", help="named base posture (zero, walk_init)")
+    p.add_argument(
+        "--set", metavar="JOINT=ANGLE", action="append", default=[],
+        help="override one joint angle (radians, or degrees with --deg); repeatable",
+    )
+    p.add_argument("--deg", action="store_true", help="--set angles are in degrees")
+
+
+def posture_from_args(args: argparse.Namespace) -> np.ndarray:
+    """NAOqi posture [rad] from --posture/--set, checked against the joint limits."""
+    angles: dict[str, float] = {}
+    for item in args.set:
+        name, sep, value = item.partition("=")
+        if not sep:
+            raise UsageError(f"--set expects JOINT=ANGLE, got {item!r}")
+        try:
+            x = float(value)
+        except ValueError:
+            raise UsageError(f"--set {name}: {value!r} is not a number") from None
+        if not math.isfinite(x):
+            raise UsageError(f"--set {name}: angle must be finite, got {value!r}")
+        angles[name.strip()] = math.radians(x) if args.deg else x
+    q = from_dict(angles, base=posture(args.posture))
+    c.check_limits(q)
+    return q
+
+
+def fail(message: str) -> int:
+    """Print the one-line error and return exit code 2."""
+    print(f"naogait: error: {message}", file=sys.stderr)
+    return 2

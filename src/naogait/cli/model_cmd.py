@@ -1,0 +1,61 @@
+"""``naogait model``: write the MJCF/URDF of the Nao V5 and summarise its mass properties."""
+
+from __future__ import annotations
+
+import argparse
+
+import mujoco
+import numpy as np
+
+from naogait.cli.common import add_posture_args, posture_from_args, to_json, write_atomic
+from naogait.model import constants as c
+from naogait.model.inertial import CORRECTIONS, TOTAL_MASS
+from naogait.model.mjcf import build_mjcf
+from naogait.model.urdf import build_urdf
+from naogait.sim.model import sim_model
+
+
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser("model", help="write the MJCF/URDF robot model, print its summary")
+    p.add_argument("--mjcf", metavar="FILE", help="write the MuJoCo model here")
+    p.add_argument("--urdf", metavar="FILE", help="write the URDF (Pinocchio-loadable) here")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_posture_args(p)
+    p.set_defaults(run=run)
+
+
+def summary(q: np.ndarray) -> dict[str, object]:
+    """Mass, COM above the sole midpoint [m] and counts, at NAOqi posture q [rad]."""
+    sim = sim_model()
+    data = mujoco.MjData(sim.model)
+    sim.set_posture(data, q)
+    return {
+        "robot": "Nao V5",
+        "joints": c.N_JOINTS,
+        "motors": len(c.MOTOR_NAMES),
+        "bodies": sim.model.nbody - 1,
+        "total_mass_kg": TOTAL_MASS,
+        "com_m": data.subtree_com[sim.torso_body].copy(),
+        "torso_height_m": float(data.xpos[sim.torso_body, 2]),
+        "inertial_corrections": len(CORRECTIONS),
+    }
+
+
+def run(args: argparse.Namespace) -> int:
+    q = posture_from_args(args)
+    written = []
+    if args.mjcf:
+        written.append(str(write_atomic(args.mjcf, build_mjcf())))
+    if args.urdf:
+        written.append(str(write_atomic(args.urdf, build_urdf())))
+    info = summary(q) | {"written": written}
+    if args.json:
+        print(to_json(info))
+    else:
+        com = np.asarray(info["com_m"]) * 1e3
+        print(f"Nao V5: {c.N_JOINTS} joints, {len(c.MOTOR_NAMES)} motors, "
+              f"mass {TOTAL_MASS:.5f} kg, COM ({com[0]:.1f}, {com[1]:.1f}, {com[2]:.1f}) mm "
+              f"at posture {args.posture!r}")
+        for w in written:
+            print(f"wrote {w}")
+    return 0

@@ -1,0 +1,138 @@
+"""Inertial parameters of the 25 Nao V5 bodies, from the thesis's appendix B, corrected.
+
+The packaged file ``data/thesis_inertia.json`` holds the numbers as printed (mm, kg, kg m^2).
+:data:`CORRECTIONS` lists every change naogait makes to them, with its reason; the
+decisions are discussed in docs/robot-model.md. The result, :data:`BODIES`, is in SI units and
+in each body's NAOqi frame: origin at the body's joint, axes parallel to the torso at the
+zero posture (the thesis's "raw" Aldebaran data). Inertia tensors are about the centre of mass.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from importlib import resources
+from types import MappingProxyType
+from typing import Any, Final
+
+import numpy as np
+
+from naogait.errors import ModelDataError
+
+
+@dataclass(frozen=True)
+class Correction:
+    """One change to a printed value. ``index`` is 0-based ((row, col) or (component,))."""
+
+    link: str
+    field: str
+    index: tuple[int, ...]
+    printed: float
+    corrected: float
+    reason: str
+
+
+CORRECTIONS: Final[tuple[Correction, ...]] = (
+    Correction(
+        "1", "inertia_raw_kgm2", (2, 1), 1.8849170374e-05, -1.8849170374e-05,
+        "B.48 is asymmetric ([2,3] = -1.8849e-5, [3,2] = +1.8849e-5); the symmetric choice "
+        "keeps [2,3] and mirrors the left foot (link 12, opposite sign of Iyz).",
+    ),
+    Correction(
+        "2", "com_raw_mm", (1,), 0.29, -0.29,
+        "B.52 prints +0.29 mm for the RIGHT ankle body, equal to the left one (link 11): a "
+        "mirror-symmetric robot needs -0.29 mm, as in the Nao V5 URDF.",
+    ),
+    Correction(
+        "13", "inertia_raw_kgm2", (0, 0), 8.4284300101, 8.4284300101e-05,
+        "exponent lost in print; the rotated tensor B.143 has 0.000084284300101.",
+    ),
+    Correction(
+        "17", "inertia_raw_kgm2", (1, 0), 5.7115990028e-06, 5.715990028e-06,
+        "an extra '1' in [2,1]; [1,2] and the rotated tensor B.163 use 5.715990028e-6.",
+    ),
+    Correction(
+        "20", "com_raw_mm", (2,), 0.14, -0.14,
+        "the reoriented COM B.176 implies raw z = -0.14 mm under the rotation that the "
+        "inertia B.178 confirms; the right elbow (link 15) and the V5 URDF have -0.14 mm.",
+    ),
+)
+
+#: Asymmetries below this [kg m^2] are print truncation (links 6, 23): averaged, not an error.
+SYMMETRY_TOLERANCE: Final = 1e-9
+
+
+@dataclass(frozen=True)
+class BodyInertial:
+    """Mass properties of one rigid body, in SI units, in its NAOqi body frame.
+
+    Attributes:
+        body: body name (NAOqi/URDF link name, e.g. ``"LThigh"``).
+        joint: NAOqi name of the joint that moves it (``"Torso"`` for the root).
+        link: thesis link number ("1".."24", "P").
+        mass: [kg].
+        com: centre of mass in the body frame [m], shape (3,).
+        inertia: inertia tensor about the COM, body axes [kg m^2], shape (3, 3), symmetric.
+    """
+
+    body: str
+    joint: str
+    link: str
+    mass: float
+    com: np.ndarray
+    inertia: np.ndarray
+
+
+def load_printed() -> list[dict[str, Any]]:
+    """The appendix-B records exactly as printed (units mm, kg, kg m^2)."""
+    text = resources.files("naogait.model").joinpath("data/thesis_inertia.json").read_text()
+    links: list[dict[str, Any]] = json.loads(text)["links"]
+    return links
+
+
+def corrected_records() -> list[dict[str, Any]]:
+    """The printed records with :data:`CORRECTIONS` applied (still in thesis units)."""
+    records = load_printed()
+    by_link = {r["link"]: r for r in records}
+    for c in CORRECTIONS:
+        target: Any = by_link[c.link][c.field]
+        for i in c.index[:-1]:
+            target = target[i]
+        if not np.isclose(target[c.index[-1]], c.printed, rtol=1e-12, atol=0.0):
+            raise ModelDataError(
+                f"link {c.link} {c.field}{list(c.index)} is {target[c.index[-1]]}, "
+                f"expected the printed {c.printed}"
+            )
+        target[c.index[-1]] = c.corrected
+    return records
+
+
+def _to_body(rec: dict[str, Any]) -> BodyInertial:
+    inertia = np.array(rec["inertia_raw_kgm2"], dtype=float)
+    asym = float(np.max(np.abs(inertia - inertia.T)))
+    if asym > SYMMETRY_TOLERANCE:
+        raise ModelDataError(f"inertia of link {rec['link']} is asymmetric by {asym:.3g} kg m^2")
+    inertia = 0.5 * (inertia + inertia.T)
+    com = np.array(rec["com_raw_mm"], dtype=float) * 1e-3
+    for arr in (inertia, com):
+        arr.setflags(write=False)
+    joint = "Torso" if rec["link"] == "P" else rec["joint"]
+    return BodyInertial(rec["body"], joint, rec["link"], float(rec["mass_kg"]), com, inertia)
+
+
+BODIES: Final = MappingProxyType({b.body: b for b in map(_to_body, corrected_records())})
+TOTAL_MASS: Final = float(sum(b.mass for b in BODIES.values()))  # [kg]
+
+
+def is_physical(inertia: np.ndarray, rtol: float = 1e-12) -> bool:
+    """True if a 3x3 tensor is symmetric positive definite and obeys the triangle inequality.
+
+    The triangle inequality on the principal moments (I1 + I2 >= I3 for each permutation) is
+    the condition for the tensor to belong to some real mass distribution.
+    """
+    if not np.allclose(inertia, inertia.T, rtol=0.0, atol=rtol * np.abs(inertia).max()):
+        return False
+    eig = np.linalg.eigvalsh(inertia)
+    if eig[0] <= 0.0:
+        return False
+    return bool(eig[0] + eig[1] >= eig[2] * (1.0 - rtol))
