@@ -69,7 +69,10 @@ def add_posture_args(p: argparse.ArgumentParser) -> None:
     """--posture NAME and --set JOINT=VALUE ... [--deg]."""
     p.add_argument("--posture", default="walk_init", help="named base posture (zero, walk_init)")
     p.add_argument(
-        "--set", metavar="JOINT=ANGLE", action="append", default=[],
+        "--set",
+        metavar="JOINT=ANGLE",
+        action="append",
+        default=[],
         help="override one joint angle (radians, or degrees with --deg); repeatable",
     )
     p.add_argument("--deg", action="store_true", help="--set angles are in degrees")

@@ -57,9 +57,11 @@ def run(args: argparse.Namespace) -> int:
     write_atomic(out / "nao.urdf", build_urdf())
     q0 = posture("walk_init")
     standing = stand(q0, 5.0)
+    model_info = summary(q0)
+    fk_error = _fk_check()
     report = {
-        "model": summary(q0),
-        "mdh_vs_mujoco_max_error": _fk_check(),
+        "model": model_info,
+        "mdh_vs_mujoco_max_error": fk_error,
         "stand_5s": {
             "height_drift_m": standing.height_drift,
             "max_tilt_rad": standing.max_tilt,
@@ -67,11 +69,14 @@ def run(args: argparse.Namespace) -> int:
     }
     write_atomic(out / "summary.json", to_json(report))
     print(f"naogait demo -> {out}/")
-    print(f"  model: {out / 'nao.xml'}, {out / 'nao.urdf'} "
-          f"(mass {report['model']['total_mass_kg']:.5f} kg)")  # type: ignore[index]
-    print(f"  MDH vs MuJoCo forward kinematics, 200 random postures: max error "
-          f"{report['mdh_vs_mujoco_max_error']:.2e}")
-    print(f"  standing 5 s in walk_init: torso drift {standing.height_drift * 1e3:.3f} mm, "
-          f"max tilt {np.degrees(standing.max_tilt):.2f} deg")
+    print(
+        f"  model: {out / 'nao.xml'}, {out / 'nao.urdf'} "
+        f"(mass {model_info['total_mass_kg']:.5f} kg)"
+    )
+    print(f"  MDH vs MuJoCo forward kinematics, 200 random postures: max error {fk_error:.2e}")
+    print(
+        f"  standing 5 s in walk_init: torso drift {standing.height_drift * 1e3:.3f} mm, "
+        f"max tilt {np.degrees(standing.max_tilt):.2f} deg"
+    )
     print(f"  summary: {out / 'summary.json'}")
     return 0

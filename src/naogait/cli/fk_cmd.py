@@ -12,8 +12,12 @@ from naogait.model import fk
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser("fk", help="forward kinematics of a posture (support foot, hands, head)")
-    p.add_argument("--support", choices=("right", "left"), default="right",
-                   help="support foot whose sole frame is the reference")
+    p.add_argument(
+        "--support",
+        choices=("right", "left"),
+        default="right",
+        help="support foot whose sole frame is the reference",
+    )
     p.add_argument("--json", action="store_true", help="print JSON (metres, 4x4 matrices)")
     add_posture_args(p)
     p.set_defaults(run=run)
@@ -37,15 +41,19 @@ def run(args: argparse.Namespace) -> int:
     for name, T in frames.items():
         p = T[:3, 3] * 1e3
         rpy = np.degrees(_rpy(T[:3, :3]))
-        print(f"  {name:18s} xyz ({p[0]:8.2f}, {p[1]:8.2f}, {p[2]:8.2f})  "
-              f"rpy ({rpy[0]:7.2f}, {rpy[1]:7.2f}, {rpy[2]:7.2f}) deg")
+        print(
+            f"  {name:18s} xyz ({p[0]:8.2f}, {p[1]:8.2f}, {p[2]:8.2f})  "
+            f"rpy ({rpy[0]:7.2f}, {rpy[1]:7.2f}, {rpy[2]:7.2f}) deg"
+        )
     return 0
 
 
 def _rpy(R: np.ndarray) -> np.ndarray:
     """Roll, pitch, yaw [rad] of R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    return np.array([
-        np.arctan2(R[2, 1], R[2, 2]),
-        np.arcsin(np.clip(-R[2, 0], -1.0, 1.0)),
-        np.arctan2(R[1, 0], R[0, 0]),
-    ])
+    return np.array(
+        [
+            np.arctan2(R[2, 1], R[2, 2]),
+            np.arcsin(np.clip(-R[2, 0], -1.0, 1.0)),
+            np.arctan2(R[1, 0], R[0, 0]),
+        ]
+    )

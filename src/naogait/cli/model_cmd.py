@@ -53,9 +53,11 @@ def run(args: argparse.Namespace) -> int:
         print(to_json(info))
     else:
         com = np.asarray(info["com_m"]) * 1e3
-        print(f"Nao V5: {c.N_JOINTS} joints, {len(c.MOTOR_NAMES)} motors, "
-              f"mass {TOTAL_MASS:.5f} kg, COM ({com[0]:.1f}, {com[1]:.1f}, {com[2]:.1f}) mm "
-              f"at posture {args.posture!r}")
+        print(
+            f"Nao V5: {c.N_JOINTS} joints, {len(c.MOTOR_NAMES)} motors, "
+            f"mass {TOTAL_MASS:.5f} kg, COM ({com[0]:.1f}, {com[1]:.1f}, {com[2]:.1f}) mm "
+            f"at posture {args.posture!r}"
+        )
         for w in written:
             print(f"wrote {w}")
     return 0

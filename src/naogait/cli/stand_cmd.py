@@ -29,6 +29,8 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(to_json(info))
     else:
-        print(f"stood {info['duration_s']:.2f} s: torso height drift "
-              f"{result.height_drift * 1e3:.3f} mm, max tilt {result.max_tilt:.4f} rad")
+        print(
+            f"stood {info['duration_s']:.2f} s: torso height drift "
+            f"{result.height_drift * 1e3:.3f} mm, max tilt {result.max_tilt:.4f} rad"
+        )
     return 0

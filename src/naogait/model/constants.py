@@ -59,13 +59,17 @@ N_JOINTS: Final[int] = len(JOINT_NAMES)
 JOINT_INDEX: Final = MappingProxyType({name: i for i, name in enumerate(JOINT_NAMES)})
 
 LEG_JOINTS: Final = {
-    side: tuple(f"{side[0].upper()}{j}" for j in ("HipYawPitch", "HipRoll", "HipPitch",
-                                                  "KneePitch", "AnklePitch", "AnkleRoll"))
+    side: tuple(
+        f"{side[0].upper()}{j}"
+        for j in ("HipYawPitch", "HipRoll", "HipPitch", "KneePitch", "AnklePitch", "AnkleRoll")
+    )
     for side in ("left", "right")
 }
 ARM_JOINTS: Final = {
-    side: tuple(f"{side[0].upper()}{j}" for j in ("ShoulderPitch", "ShoulderRoll", "ElbowYaw",
-                                                  "ElbowRoll", "WristYaw"))
+    side: tuple(
+        f"{side[0].upper()}{j}"
+        for j in ("ShoulderPitch", "ShoulderRoll", "ElbowYaw", "ElbowRoll", "WristYaw")
+    )
     for side in ("left", "right")
 }
 HEAD_JOINTS: Final = ("HeadYaw", "HeadPitch")

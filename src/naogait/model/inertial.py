@@ -34,25 +34,45 @@ class Correction:
 
 CORRECTIONS: Final[tuple[Correction, ...]] = (
     Correction(
-        "1", "inertia_raw_kgm2", (2, 1), 1.8849170374e-05, -1.8849170374e-05,
+        "1",
+        "inertia_raw_kgm2",
+        (2, 1),
+        1.8849170374e-05,
+        -1.8849170374e-05,
         "B.48 is asymmetric ([2,3] = -1.8849e-5, [3,2] = +1.8849e-5); the symmetric choice "
         "keeps [2,3] and mirrors the left foot (link 12, opposite sign of Iyz).",
     ),
     Correction(
-        "2", "com_raw_mm", (1,), 0.29, -0.29,
+        "2",
+        "com_raw_mm",
+        (1,),
+        0.29,
+        -0.29,
         "B.52 prints +0.29 mm for the RIGHT ankle body, equal to the left one (link 11): a "
         "mirror-symmetric robot needs -0.29 mm, as in the Nao V5 URDF.",
     ),
     Correction(
-        "13", "inertia_raw_kgm2", (0, 0), 8.4284300101, 8.4284300101e-05,
+        "13",
+        "inertia_raw_kgm2",
+        (0, 0),
+        8.4284300101,
+        8.4284300101e-05,
         "exponent lost in print; the rotated tensor B.143 has 0.000084284300101.",
     ),
     Correction(
-        "17", "inertia_raw_kgm2", (1, 0), 5.7115990028e-06, 5.715990028e-06,
+        "17",
+        "inertia_raw_kgm2",
+        (1, 0),
+        5.7115990028e-06,
+        5.715990028e-06,
         "an extra '1' in [2,1]; [1,2] and the rotated tensor B.163 use 5.715990028e-6.",
     ),
     Correction(
-        "20", "com_raw_mm", (2,), 0.14, -0.14,
+        "20",
+        "com_raw_mm",
+        (2,),
+        0.14,
+        -0.14,
         "the reoriented COM B.176 implies raw z = -0.14 mm under the rotation that the "
         "inertia B.178 confirms; the right elbow (link 15) and the V5 URDF have -0.14 mm.",
     ),

@@ -26,16 +26,29 @@ from naogait.model import constants as c
 _D = math.pi / 180.0
 
 #: MDH angles [rad] at NAOqi's zero posture, frames 1..24 (index k = frame k + 1).
-THETA_REF: Final = np.array(
-    [90, 0, 0, 0, 45, 90, 90, 45, 0, 0, 0, 0, 0, 90, 0, 0, 90, 0, 90, 0, 0, 90, 0, -90],
-    dtype=float,
-) * _D
+THETA_REF: Final = (
+    np.array(
+        [90, 0, 0, 0, 45, 90, 90, 45, 0, 0, 0, 0, 0, 90, 0, 0, 90, 0, 90, 0, 0, 90, 0, -90],
+        dtype=float,
+    )
+    * _D
+)
 THETA_REF.setflags(write=False)
 
 #: NAOqi joints of MDH frames 1..12 when the RIGHT foot supports.
 LEG_CHAIN: Final = (
-    "RAnkleRoll", "RAnklePitch", "RKneePitch", "RHipPitch", "RHipRoll", "RHipYawPitch",
-    "LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll",
+    "RAnkleRoll",
+    "RAnklePitch",
+    "RKneePitch",
+    "RHipPitch",
+    "RHipRoll",
+    "RHipYawPitch",
+    "LHipYawPitch",
+    "LHipRoll",
+    "LHipPitch",
+    "LKneePitch",
+    "LAnklePitch",
+    "LAnkleRoll",
 )
 ARM_CHAIN: Final = {"right": c.ARM_JOINTS["right"], "left": c.ARM_JOINTS["left"]}
 _LEG_IDX: Final = np.array([c.JOINT_INDEX[n] for n in LEG_CHAIN])

@@ -112,7 +112,9 @@ def row_transform(row: MDHRow, theta: np.ndarray) -> np.ndarray:
     return T
 
 
-def chain(rows: tuple[MDHRow, ...], theta: np.ndarray, base: np.ndarray | None = None) -> np.ndarray:
+def chain(
+    rows: tuple[MDHRow, ...], theta: np.ndarray, base: np.ndarray | None = None
+) -> np.ndarray:
     """Frames of a serial chain: ``base @ ^0T_1 ... ^{i-1}T_i`` for every i.
 
     Args:

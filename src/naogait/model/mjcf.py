@@ -35,34 +35,55 @@ def _geoms(body: str) -> list[str]:
     """Simple collision shapes [m] per body (no meshes are available)."""
     other = f'contype="{_OTHER[0]}" conaffinity="{_OTHER[1]}" group="3"'
     if body == "torso":
-        return [f'<geom name="torso_geom" type="box" size="0.045 0.055 0.08" '
-                f'pos="-0.01 0 0.04" {other}/>']
+        return [
+            f'<geom name="torso_geom" type="box" size="0.045 0.055 0.08" '
+            f'pos="-0.01 0 0.04" {other}/>'
+        ]
     if body == "Head":
         return [f'<geom name="head_geom" type="sphere" size="0.065" pos="0 0 0.055" {other}/>']
     if body.endswith("Thigh"):
-        return [f'<geom name="{body}_geom" type="capsule" size="0.03" '
-                f'fromto="0 0 -0.02 0 0 -0.08" {other}/>']
+        return [
+            f'<geom name="{body}_geom" type="capsule" size="0.03" '
+            f'fromto="0 0 -0.02 0 0 -0.08" {other}/>'
+        ]
     if body.endswith("Tibia"):
-        return [f'<geom name="{body}_geom" type="capsule" size="0.028" '
-                f'fromto="0 0 -0.02 0 0 -0.085" {other}/>']
+        return [
+            f'<geom name="{body}_geom" type="capsule" size="0.028" '
+            f'fromto="0 0 -0.02 0 0 -0.085" {other}/>'
+        ]
     if body.endswith("Bicep"):
-        return [f'<geom name="{body}_geom" type="capsule" size="0.025" '
-                f'fromto="0.015 0 0 0.09 0 0" {other}/>']
+        return [
+            f'<geom name="{body}_geom" type="capsule" size="0.025" '
+            f'fromto="0.015 0 0 0.09 0 0" {other}/>'
+        ]
     if body.endswith("_wrist"):
-        return [f'<geom name="{body}_geom" type="capsule" size="0.022" '
-                f'fromto="0 0 0 0.05 0 -0.01" {other}/>']
+        return [
+            f'<geom name="{body}_geom" type="capsule" size="0.022" '
+            f'fromto="0 0 0 0.05 0 -0.01" {other}/>'
+        ]
     if body.endswith("_ankle"):
         side = "left" if body[0] == "l" else "right"
-        x0, x1, y0, y1 = c.SOLE_RECT_LEFT if side == "left" else (
-            c.SOLE_RECT_LEFT[0], c.SOLE_RECT_LEFT[1], -c.SOLE_RECT_LEFT[3], -c.SOLE_RECT_LEFT[2])
+        x0, x1, y0, y1 = (
+            c.SOLE_RECT_LEFT
+            if side == "left"
+            else (
+                c.SOLE_RECT_LEFT[0],
+                c.SOLE_RECT_LEFT[1],
+                -c.SOLE_RECT_LEFT[3],
+                -c.SOLE_RECT_LEFT[2],
+            )
+        )
         h = c.SOLE_THICKNESS / 2.0
-        sole = (f'<geom name="{tree.SOLE_SITE[side]}_geom" type="box" '
-                f'size="{_f((x1 - x0) / 2, (y1 - y0) / 2, h)}" '
-                f'pos="{_f((x1 + x0) / 2, (y1 + y0) / 2, -c.FOOT_HEIGHT + h)}" '
-                f'contype="{_SOLE[0]}" conaffinity="{_SOLE[1]}" friction="{FLOOR_FRICTION} 0.005 '
-                f'0.0001" group="3"/>')
-        sites = [f'<site name="{tree.SOLE_SITE[side]}" pos="0 0 {-c.FOOT_HEIGHT:.10g}" '
-                 f'size="0.005"/>']
+        sole = (
+            f'<geom name="{tree.SOLE_SITE[side]}_geom" type="box" '
+            f'size="{_f((x1 - x0) / 2, (y1 - y0) / 2, h)}" '
+            f'pos="{_f((x1 + x0) / 2, (y1 + y0) / 2, -c.FOOT_HEIGHT + h)}" '
+            f'contype="{_SOLE[0]}" conaffinity="{_SOLE[1]}" friction="{FLOOR_FRICTION} 0.005 '
+            f'0.0001" group="3"/>'
+        )
+        sites = [
+            f'<site name="{tree.SOLE_SITE[side]}" pos="0 0 {-c.FOOT_HEIGHT:.10g}" size="0.005"/>'
+        ]
         for fsr in c.FSR_NAMES[side]:
             x, y = c.FSR_POSITIONS[fsr]
             sites.append(f'<site name="{fsr}" pos="{_f(x, y, -c.FOOT_HEIGHT)}" size="0.004"/>')
@@ -78,8 +99,8 @@ def _body_xml(
 ) -> list[str]:
     pad = "  " * indent
     ine = INERTIALS[body.name]
-    I = ine.inertia
-    lines = [f"{pad}<body name={quoteattr(body.name)} pos=\"{_f(*(pos or body.pos))}\">"]
+    inertia = ine.inertia
+    lines = [f'{pad}<body name={quoteattr(body.name)} pos="{_f(*(pos or body.pos))}">']
     if body.joint is None:
         lines.append(f'{pad}  <freejoint name="root"/>')
         lines.append(f'{pad}  <site name="torso" pos="0 0 0" size="0.005"/>')
@@ -92,7 +113,7 @@ def _body_xml(
         )
     lines.append(
         f'{pad}  <inertial pos="{_f(*ine.com)}" mass="{ine.mass:.10g}" '
-        f'fullinertia="{_f(I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2])}"/>'
+        f'fullinertia="{_f(*inertia[[0, 1, 2, 0, 0, 1], [0, 1, 2, 1, 2, 2]])}"/>'
     )
     lines += [f"{pad}  {g}" for g in _geoms(body.name)]
     for child in tree.children(body.name):
@@ -118,31 +139,33 @@ def build_mjcf(servo: ServoParams | None = None, timestep: float = TIMESTEP) -> 
             f'ctrlrange="{_f(j.lower, j.upper)}" forcerange="{_f(-j.max_torque, j.max_torque)}"/>'
         )
     body_lines = _body_xml(root, servo, 2, pos=(0.0, 0.0, standing_torso_height()))
-    return "\n".join([
-        '<mujoco model="nao_v5">',
-        '  <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>',
-        f'  <option timestep="{timestep:.10g}" integrator="implicitfast" cone="elliptic"/>',
-        '  <default><geom solref="0.005 1" solimp="0.95 0.99 0.001"/></default>',
-        "  <visual><global offwidth=\"1280\" offheight=\"720\"/></visual>",
-        "  <worldbody>",
-        '    <light pos="0 0 3" dir="0 0 -1" directional="true"/>',
-        f'    <geom name="floor" type="plane" size="0 0 0.05" contype="{_FLOOR[0]}" '
-        f'conaffinity="{_FLOOR[1]}" friction="{FLOOR_FRICTION} 0.005 0.0001" rgba="0.8 0.8 0.8 1"/>',
-        *body_lines,
-        "  </worldbody>",
-        "  <equality>",
-        f'    <joint name="HipYawPitch_coupling" joint1="{c.COUPLED_SLAVE}" '
-        f'joint2="{c.COUPLED_MASTER}" polycoef="0 1 0 0 0" solref="0.002 1"/>',
-        "  </equality>",
-        "  <actuator>",
-        *actuators,
-        "  </actuator>",
-        "</mujoco>",
-        "",
-    ])
+    return "\n".join(
+        [
+            '<mujoco model="nao_v5">',
+            '  <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>',
+            f'  <option timestep="{timestep:.10g}" integrator="implicitfast" cone="elliptic"/>',
+            '  <default><geom solref="0.005 1" solimp="0.95 0.99 0.001"/></default>',
+            '  <visual><global offwidth="1280" offheight="720"/></visual>',
+            "  <worldbody>",
+            '    <light pos="0 0 3" dir="0 0 -1" directional="true"/>',
+            f'    <geom name="floor" type="plane" size="0 0 0.05" contype="{_FLOOR[0]}" '
+            f'conaffinity="{_FLOOR[1]}" friction="{FLOOR_FRICTION} 0.005 0.0001" '
+            'rgba="0.8 0.8 0.8 1"/>',
+            *body_lines,
+            "  </worldbody>",
+            "  <equality>",
+            f'    <joint name="HipYawPitch_coupling" joint1="{c.COUPLED_SLAVE}" '
+            f'joint2="{c.COUPLED_MASTER}" polycoef="0 1 0 0 0" solref="0.002 1"/>',
+            "  </equality>",
+            "  <actuator>",
+            *actuators,
+            "  </actuator>",
+            "</mujoco>",
+            "",
+        ]
+    )
 
 
 def standing_torso_height() -> float:
     """Height of the torso origin above the soles at the zero posture [m]."""
     return c.HIP_OFFSET_Z + c.THIGH_LENGTH + c.TIBIA_LENGTH + c.FOOT_HEIGHT
-

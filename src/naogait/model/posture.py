@@ -1,5 +1,7 @@
 """Named postures of the Nao, as NAOqi joint-angle vectors [rad] of shape (24,).
 
+``zero`` is NAOqi's zero posture (legs straight, arms stretched forward), with the elbow
+rolls moved to the edge of their range (+-2 deg) since 0 lies just outside it.
 ``walk_init`` is naogait's initial walking posture: knees bent so that the torso is upright
 over flat feet (hip pitch + knee + ankle pitch = 0), arms hanging beside the body. It is close
 to NAOqi's StandInit (which leans the torso slightly) and is the default standing posture of
@@ -29,14 +31,28 @@ def from_dict(angles: dict[str, float], base: np.ndarray | None = None) -> np.nd
 
 
 _WALK_INIT = {
-    "LHipPitch": -0.40, "LKneePitch": 0.80, "LAnklePitch": -0.40,
-    "RHipPitch": -0.40, "RKneePitch": 0.80, "RAnklePitch": -0.40,
-    "LShoulderPitch": 1.45, "LShoulderRoll": 0.15, "LElbowYaw": -1.2, "LElbowRoll": -0.5,
-    "RShoulderPitch": 1.45, "RShoulderRoll": -0.15, "RElbowYaw": 1.2, "RElbowRoll": 0.5,
+    "LHipPitch": -0.40,
+    "LKneePitch": 0.80,
+    "LAnklePitch": -0.40,
+    "RHipPitch": -0.40,
+    "RKneePitch": 0.80,
+    "RAnklePitch": -0.40,
+    "LShoulderPitch": 1.45,
+    "LShoulderRoll": 0.15,
+    "LElbowYaw": -1.2,
+    "LElbowRoll": -0.5,
+    "RShoulderPitch": 1.45,
+    "RShoulderRoll": -0.15,
+    "RElbowYaw": 1.2,
+    "RElbowRoll": 0.5,
 }
 
 POSTURES: Final = MappingProxyType(
-    {"zero": from_dict({}), "walk_init": from_dict(_WALK_INIT)}
+    {
+        # NAOqi's zero posture has ElbowRoll = 0, just outside the elbows' range: clip to it.
+        "zero": np.clip(from_dict({}), c.LOWER, c.UPPER),
+        "walk_init": from_dict(_WALK_INIT),
+    }
 )
 for _q in POSTURES.values():
     _q.setflags(write=False)

@@ -28,17 +28,27 @@ def _side_bodies(side: c.Side) -> list[TreeBody]:
     s = 1.0 if side == "left" else -1.0
     L, lo = ("L", "l") if side == "left" else ("R", "r")
     return [
-        TreeBody(f"{L}Pelvis", "torso", f"{L}HipYawPitch", (0.0, s * c.HIP_OFFSET_Y, -c.HIP_OFFSET_Z)),
+        TreeBody(
+            f"{L}Pelvis", "torso", f"{L}HipYawPitch", (0.0, s * c.HIP_OFFSET_Y, -c.HIP_OFFSET_Z)
+        ),
         TreeBody(f"{L}Hip", f"{L}Pelvis", f"{L}HipRoll", (0.0, 0.0, 0.0)),
         TreeBody(f"{L}Thigh", f"{L}Hip", f"{L}HipPitch", (0.0, 0.0, 0.0)),
         TreeBody(f"{L}Tibia", f"{L}Thigh", f"{L}KneePitch", (0.0, 0.0, -c.THIGH_LENGTH)),
         TreeBody(f"{L}AnklePitch", f"{L}Tibia", f"{L}AnklePitch", (0.0, 0.0, -c.TIBIA_LENGTH)),
         TreeBody(f"{lo}_ankle", f"{L}AnklePitch", f"{L}AnkleRoll", (0.0, 0.0, 0.0)),
-        TreeBody(f"{L}Shoulder", "torso", f"{L}ShoulderPitch",
-                 (0.0, s * c.SHOULDER_OFFSET_Y, c.SHOULDER_OFFSET_Z)),
+        TreeBody(
+            f"{L}Shoulder",
+            "torso",
+            f"{L}ShoulderPitch",
+            (0.0, s * c.SHOULDER_OFFSET_Y, c.SHOULDER_OFFSET_Z),
+        ),
         TreeBody(f"{L}Bicep", f"{L}Shoulder", f"{L}ShoulderRoll", (0.0, 0.0, 0.0)),
-        TreeBody(f"{L}Elbow", f"{L}Bicep", f"{L}ElbowYaw",
-                 (c.UPPER_ARM_LENGTH, s * c.ELBOW_OFFSET_Y, 0.0)),
+        TreeBody(
+            f"{L}Elbow",
+            f"{L}Bicep",
+            f"{L}ElbowYaw",
+            (c.UPPER_ARM_LENGTH, s * c.ELBOW_OFFSET_Y, 0.0),
+        ),
         TreeBody(f"{L}ForeArm", f"{L}Elbow", f"{L}ElbowRoll", (0.0, 0.0, 0.0)),
         TreeBody(f"{lo}_wrist", f"{L}ForeArm", f"{L}WristYaw", (c.LOWER_ARM_LENGTH, 0.0, 0.0)),
     ]

@@ -22,14 +22,18 @@ def _f(*xs: float) -> str:
 
 def _link(name: str) -> list[str]:
     ine = INERTIALS[name]
-    I = ine.inertia
+    inertia = ine.inertia
     return [
         f"  <link name={quoteattr(name)}>",
         "    <inertial>",
         f'      <origin xyz="{_f(*ine.com)}" rpy="0 0 0"/>',
         f'      <mass value="{ine.mass:.10g}"/>',
-        f'      <inertia ixx="{I[0, 0]:.10g}" ixy="{I[0, 1]:.10g}" ixz="{I[0, 2]:.10g}" '
-        f'iyy="{I[1, 1]:.10g}" iyz="{I[1, 2]:.10g}" izz="{I[2, 2]:.10g}"/>',
+        "      <inertia "
+        + " ".join(
+            f'i{a}{b}="{inertia["xyz".index(a), "xyz".index(b)]:.10g}"'
+            for a, b in ("xx", "xy", "xz", "yy", "yz", "zz")
+        )
+        + "/>",
         "    </inertial>",
         "  </link>",
     ]

@@ -66,9 +66,9 @@ def sim_model(servo: ServoParams | None = None, timestep: float = TIMESTEP) -> S
     """Build (once per argument set) the simulation model."""
     model = mujoco.MjModel.from_xml_string(build_mjcf(servo, timestep))
     jid = [int(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, n)) for n in c.JOINT_NAMES]
-    ctrl = np.array([
-        int(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, n)) for n in c.JOINT_NAMES
-    ])
+    ctrl = np.array(
+        [int(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, n)) for n in c.JOINT_NAMES]
+    )
     order = np.argsort(ctrl[ctrl >= 0])
     if not np.array_equal(order, np.arange(len(order))):
         raise AssertionError("actuators must follow NAOqi joint order")

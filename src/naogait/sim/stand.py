@@ -48,7 +48,7 @@ def stand(q: np.ndarray, duration: float = 5.0, sim: SimModel | None = None) -> 
     sim = sim or sim_model()
     data = mujoco.MjData(sim.model)
     sim.set_posture(data, q)
-    n = int(round(duration / sim.model.opt.timestep))
+    n = round(duration / sim.model.opt.timestep)
     height, tilt = np.empty(n + 1), np.empty(n + 1)
     b = sim.torso_body
     for k in range(n + 1):

@@ -1,0 +1,73 @@
+"""The command line: outputs, and one-line errors with exit code 2 on bad input."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import mujoco
+import pytest
+
+from naogait.cli.main import main
+
+
+def _run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+@pytest.mark.parametrize(
+    ("argv", "needle"),
+    [
+        (["fk", "--set", "LKneePitch=3"], "LKneePitch = 3 rad is outside its range [-0.0923279"),
+        (["fk", "--set", "LKnee=0.1"], "unknown joint 'LKnee'; valid joints: HeadYaw"),
+        (["fk", "--set", "LKneePitch=abc"], "'abc' is not a number"),
+        (["fk", "--set", "LKneePitch"], "expects JOINT=ANGLE"),
+        (["fk", "--set", "LKneePitch=nan"], "must be finite"),
+        (["fk", "--support", "middle"], "invalid choice"),
+        (["fk", "--posture", "crouch"], "valid postures: zero, walk_init"),
+        (["stand", "--duration", "-1"], "duration"),
+        (["bogus"], "invalid choice"),
+        ([], "required"),
+        (["model", "--mjcf", "/no/such/dir/nao.xml"], "directory does not exist"),
+    ],
+)
+def test_user_errors_are_one_line_exit_2(
+    capsys: pytest.CaptureFixture[str], argv: list[str], needle: str
+) -> None:
+    code, out, err = _run(capsys, *argv)
+    assert code == 2
+    assert err.count("\n") == 1 and err.startswith("naogait: error: ")
+    assert needle in err
+    assert "Traceback" not in err and out == ""
+
+
+def test_model_writes_loadable_files(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    xml, urdf = tmp_path / "nao.xml", tmp_path / "nao.urdf"
+    code, out, _ = _run(capsys, "model", "--mjcf", str(xml), "--urdf", str(urdf), "--json")
+    assert code == 0
+    info = json.loads(out)
+    assert info["total_mass_kg"] == pytest.approx(5.30539)
+    assert mujoco.MjModel.from_xml_path(str(xml)).nu == 23
+    assert '<mimic joint="LHipYawPitch"' in urdf.read_text()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["nao.urdf", "nao.xml"]  # no temp left
+
+
+def test_fk_json_and_degrees(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = _run(capsys, "fk", "--posture", "zero", "--json")
+    assert code == 0
+    T = json.loads(out)["frames"]["T_sole_torso"]
+    assert T[2][3] == pytest.approx(0.33309, abs=1e-12)  # legs straight
+    code, out, _ = _run(capsys, "fk", "--posture", "zero", "--deg", "--set", "HeadYaw=90")
+    assert code == 0 and "T_torso_head" in out
+
+
+def test_stand_and_demo(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code, out, _ = _run(capsys, "stand", "--duration", "1", "--json")
+    assert code == 0 and json.loads(out)["fell"] is False
+    code, out, _ = _run(capsys, "demo", "--out", str(tmp_path))
+    assert code == 0
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["mdh_vs_mujoco_max_error"] < 1e-9
+    assert summary["stand_5s"]["height_drift_m"] < 5e-3

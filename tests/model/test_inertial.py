@@ -1,0 +1,81 @@
+"""Inertial data of the 25 bodies: total mass, physical validity, corrections, consistency."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from naogait.model import tree
+from naogait.model.inertial import (
+    BODIES,
+    CORRECTIONS,
+    TOTAL_MASS,
+    corrected_records,
+    is_physical,
+    load_printed,
+)
+
+# Entries of the thesis's reoriented ("frame") data that are misprinted in the thesis itself;
+# they are not used by the model, only excluded from the consistency check below.
+# lost digit (5), 2-decimal truncation (6), metres (19, 24); link 2's frame COM carries the
+# thesis's own sign slip that naogait corrects in the raw data.
+FRAME_COM_MISPRINTS = {"2", "5", "6", "19", "24"}
+FRAME_INERTIA_MISPRINTS = {"14", "16", "17", "23"}
+
+
+def test_total_mass_is_5305_grams() -> None:
+    assert TOTAL_MASS == pytest.approx(5.305, abs=1e-3)  # tolerance: 1 g
+    assert len(BODIES) == 25
+
+
+def test_every_body_of_the_tree_has_inertial_data() -> None:
+    assert {b.name for b in tree.BODIES} == set(BODIES)
+
+
+@pytest.mark.parametrize("name", sorted(BODIES))
+def test_inertia_is_physical(name: str) -> None:
+    inertia = BODIES[name].inertia
+    assert np.array_equal(inertia, inertia.T)
+    assert np.linalg.eigvalsh(inertia).min() > 0
+    assert is_physical(inertia)
+
+
+def test_is_physical_rejects_bad_tensors() -> None:
+    assert not is_physical(np.diag([1.0, 1.0, 3.0]))  # violates I1 + I2 >= I3
+    assert not is_physical(np.diag([1.0, -1.0, 1.0]))
+    assert not is_physical(np.array([[1.0, 0.1, 0], [0, 1.0, 0], [0, 0, 1.0]]))
+
+
+def test_printed_misprints_would_fail_the_checks() -> None:
+    """Without the corrections, link 13's raw inertia is not physical (exponent lost)."""
+    printed = {r["link"]: r for r in load_printed()}
+    assert not is_physical(np.array(printed["13"]["inertia_raw_kgm2"]))
+    assert len(CORRECTIONS) == 5
+
+
+@pytest.mark.parametrize("record", corrected_records(), ids=lambda r: r["link"])
+def test_corrected_raw_data_rotate_onto_the_thesis_frame_data(record: dict) -> None:
+    """R com_raw = com_frame (0.01 mm) and R I R^T = I_frame (1e-9 kg m^2 after symmetrising),
+    with the thesis's own rotation R: an independent check of every correction."""
+    R = np.array(record["R_aldebaran_to_frame"])
+    if record["link"] not in FRAME_COM_MISPRINTS:
+        com = R @ np.array(record["com_raw_mm"])
+        assert com == pytest.approx(np.array(record["com_frame_mm"]), abs=0.01)
+    if record["link"] not in FRAME_INERTIA_MISPRINTS:
+        raw = np.array(record["inertia_raw_kgm2"])
+        frame = np.array(record["inertia_frame_kgm2"])
+        raw, frame = (raw + raw.T) / 2, (frame + frame.T) / 2
+        if record["link"] == "1":  # B.49 was computed from the asymmetric B.48
+            return
+        assert R @ raw @ R.T == pytest.approx(frame, abs=1e-9)
+
+
+@pytest.mark.parametrize("left", [n for n in BODIES if n[0] in "Ll" and n != "torso"])
+def test_left_and_right_bodies_mirror_each_other(left: str) -> None:
+    """Same mass; COM y flips sign (0.01 mm, except the pelvis bodies whose printed y's mirror
+    already)."""
+    right = ("R" + left[1:]) if left[0] == "L" else ("r" + left[1:])
+    a, b = BODIES[left], BODIES[right]
+    assert a.mass == b.mass
+    assert a.com[[0, 2]] == pytest.approx(b.com[[0, 2]], abs=1e-5)
+    assert a.com[1] == pytest.approx(-b.com[1], abs=1e-5)

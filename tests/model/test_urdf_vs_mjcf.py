@@ -1,0 +1,60 @@
+"""The generated URDF (Pinocchio) and MJCF (MuJoCo) describe the same robot.
+
+Tolerances: joint positions and axes 1e-12, mass 1e-12 kg, centre of mass 1e-12 m.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from naogait.model import constants as c
+from naogait.model.urdf import build_urdf
+from naogait.sim.model import SimModel
+from tests.conftest import random_postures
+
+
+@pytest.fixture(scope="module")
+def pin_model(tmp_path_factory: pytest.TempPathFactory) -> pin.Model:
+    path = Path(tmp_path_factory.mktemp("urdf")) / "nao.urdf"
+    path.write_text(build_urdf())
+    return pin.buildModelFromUrdf(str(path), pin.JointModelFreeFlyer())
+
+
+def test_same_joints(pin_model: pin.Model) -> None:
+    assert set(pin_model.names[2:]) == set(c.JOINT_NAMES)
+    assert pin_model.nv == 6 + c.N_JOINTS
+
+
+def test_same_placements_axes_mass_and_com(pin_model: pin.Model, sim: SimModel) -> None:
+    pdata = pin_model.createData()
+    data = mujoco.MjData(sim.model)
+    rng = np.random.default_rng(11)
+    assert pin.computeTotalMass(pin_model) == pytest.approx(
+        sim.model.body_subtreemass[sim.torso_body], abs=1e-12
+    )
+    for q in random_postures(100, seed=5):
+        quat = rng.normal(size=4)
+        quat /= np.linalg.norm(quat)
+        pos = rng.normal(size=3)
+        data.qpos[:3], data.qpos[3:7] = pos, quat
+        data.qpos[sim.qpos_idx] = q
+        qp = np.zeros(pin_model.nq)
+        qp[:3], qp[3:7] = pos, [quat[1], quat[2], quat[3], quat[0]]
+        for j, name in enumerate(c.JOINT_NAMES):
+            qp[pin_model.joints[pin_model.getJointId(name)].idx_q] = q[j]
+        mujoco.mj_kinematics(sim.model, data)
+        mujoco.mj_comPos(sim.model, data)
+        pin.forwardKinematics(pin_model, pdata, qp)
+        com = pin.centerOfMass(pin_model, pdata, qp)
+        assert com == pytest.approx(data.subtree_com[sim.torso_body], abs=1e-12)
+        for name in c.JOINT_NAMES:
+            jid = sim.id(mujoco.mjtObj.mjOBJ_JOINT, name)
+            oMi = pdata.oMi[pin_model.getJointId(name)]
+            assert oMi.translation == pytest.approx(data.xanchor[jid], abs=1e-12)
+            axis = oMi.rotation @ np.array(c.JOINTS[name].axis)
+            assert axis == pytest.approx(data.xaxis[jid], abs=1e-12)
