@@ -1,19 +1,16 @@
-"""Shared CLI plumbing: one-line errors, atomic file writes, joint-angle arguments."""
+"""Shared CLI plumbing: one-line errors, JSON output, joint-angle arguments."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import math
-import os
 import sys
-import tempfile
-from pathlib import Path
 from typing import Any, NoReturn
 
 import numpy as np
 
-from naogait.errors import NaogaitError, ParameterError
+from naogait.errors import NaogaitError
 from naogait.model import constants as c
 from naogait.model.posture import from_dict, posture
 
@@ -28,22 +25,6 @@ class Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
         where = self.prog.removeprefix("naogait").strip()
         raise UsageError(f"{where + ': ' if where else ''}{message} (see --help)")
-
-
-def write_atomic(path: str | os.PathLike[str], text: str) -> Path:
-    """Write ``text`` to ``path`` through a temporary file and a rename: never half written."""
-    dest = Path(path)
-    if dest.parent and not dest.parent.exists():
-        raise ParameterError("output", str(dest), "its directory does not exist")
-    fd, tmp = tempfile.mkstemp(dir=dest.parent or ".", prefix=f".{dest.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
-        os.replace(tmp, dest)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return dest
 
 
 def _finite(obj: Any) -> Any:

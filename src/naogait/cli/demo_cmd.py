@@ -12,8 +12,9 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from naogait.cli.common import to_json, write_atomic
+from naogait.cli.common import to_json
 from naogait.cli.model_cmd import summary
+from naogait.files import write_atomic
 from naogait.model import fk
 from naogait.model.mjcf import build_mjcf
 from naogait.model.posture import posture

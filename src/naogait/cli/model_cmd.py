@@ -7,7 +7,8 @@ import argparse
 import mujoco
 import numpy as np
 
-from naogait.cli.common import add_posture_args, posture_from_args, to_json, write_atomic
+from naogait.cli.common import add_posture_args, posture_from_args, to_json
+from naogait.files import write_atomic
 from naogait.model import constants as c
 from naogait.model.inertial import CORRECTIONS, TOTAL_MASS
 from naogait.model.mjcf import build_mjcf

@@ -1,0 +1,208 @@
+"""Gait parameters: a frozen, validated dataclass with the thesis's names, SI units inside.
+
+Gait files (TOML) may use the thesis's units (mm, degrees; ``units = "thesis"``, the default)
+or SI (``units = "si"``); times are always seconds. The meaning of every parameter is in
+docs/gait.md; in short (per step k of ns: start, ns - 2 cruise steps, stop):
+
+* timing: ``T1``, ``T2``, ``T3`` durations of the start step, of each cruise step and of the
+  stop step [s]; ``Td`` double-support time at the beginning of every step [s] (0: single
+  support only, the Aldebaran gait); ``T_before``/``T_after`` both-feet-down phases before
+  the first and after the last step [s];
+* pelvis (the thesis's point O_P): initial position ``x_pini, y_pini, z_pini`` [m] (z above
+  the floor), initial Bryant angles ``lambda_pini, mu_pini, nu_pini`` [rad]; advance per
+  cruise step ``dx_p`` (S_x of (6.1)) [m]; lateral sway ``dy_p`` [m], vertical oscillation
+  ``dz_p`` [m] and angle oscillations ``dlambda_p, dmu_p, dnu_p`` [rad];
+* free foot: ankles ``y_fini`` [m] either side of the walking line; lateral excursion ``dy_f``
+  [m], lift ``dz_f`` [m], angle oscillations ``dlambda_f, dmu_f, dnu_f`` [rad].
+
+The oscillation amplitudes are :class:`Staged` (one value per stage: start, cruise, stop).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+from typing import Any, Literal
+
+from naogait.errors import ParameterError
+
+Stage = Literal["start", "cruise", "stop"]
+STAGES: tuple[Stage, ...] = ("start", "cruise", "stop")
+
+
+@dataclass(frozen=True)
+class Staged:
+    """A parameter with one value per stage (same unit as the parameter)."""
+
+    start: float
+    cruise: float
+    stop: float
+
+    @classmethod
+    def of(cls, value: float | Staged) -> Staged:
+        """A Staged from a scalar (same value in every stage) or a Staged."""
+        return value if isinstance(value, Staged) else cls(value, value, value)
+
+    def values(self) -> tuple[float, float, float]:
+        return (self.start, self.cruise, self.stop)
+
+    def scaled(self, k: float) -> Staged:
+        return Staged(self.start * k, self.cruise * k, self.stop * k)
+
+
+def _zero() -> Staged:
+    return Staged(0.0, 0.0, 0.0)
+
+
+#: Limits used by the validation [m] / [rad] / [s].
+MAX_ANGLE = math.radians(45.0)
+MIN_FOOT_HALF_SPACING = 0.045  # the soles overlap below this (inner edges 40 mm in)
+MIN_SINGLE_SUPPORT = 0.05  # swing time left after the double support [s]
+MAX_START_RATIO = 4.0 / 3.0  # T1/T2, T3/T2 above this make the pelvis go backwards
+
+LENGTH_FIELDS = ("x_pini", "y_pini", "z_pini", "dx_p", "dy_p", "dz_p", "y_fini", "dy_f", "dz_f")
+ANGLE_FIELDS = (
+    "lambda_pini",
+    "mu_pini",
+    "nu_pini",
+    "dlambda_p",
+    "dmu_p",
+    "dnu_p",
+    "dlambda_f",
+    "dmu_f",
+    "dnu_f",
+)
+STAGED_FIELDS = (
+    "dy_p",
+    "dz_p",
+    "dlambda_p",
+    "dmu_p",
+    "dnu_p",
+    "dy_f",
+    "dz_f",
+    "dlambda_f",
+    "dmu_f",
+    "dnu_f",
+)
+
+
+@dataclass(frozen=True)
+class GaitParams:
+    """A cycloidal gait (see the module docstring and docs/gait.md). SI units: m, rad, s."""
+
+    ns: int = 4
+    T1: float = 0.5
+    T2: float = 0.5
+    T3: float = 0.5
+    Td: float = 0.0
+    T_before: float = 0.0
+    T_after: float = 0.0
+    first_swing: Literal["left", "right"] = "left"
+    x_pini: float = 0.0
+    y_pini: float = 0.0
+    z_pini: float = 0.275
+    lambda_pini: float = 0.0
+    mu_pini: float = 0.0
+    nu_pini: float = 0.0
+    dx_p: float = 0.05
+    dy_p: Staged = field(default_factory=_zero)
+    dz_p: Staged = field(default_factory=_zero)
+    dlambda_p: Staged = field(default_factory=_zero)
+    dmu_p: Staged = field(default_factory=_zero)
+    dnu_p: Staged = field(default_factory=_zero)
+    y_fini: float = 0.05
+    dy_f: Staged = field(default_factory=_zero)
+    dz_f: Staged = field(default_factory=lambda: Staged(0.015, 0.015, 0.015))
+    dlambda_f: Staged = field(default_factory=_zero)
+    dmu_f: Staged = field(default_factory=_zero)
+    dnu_f: Staged = field(default_factory=_zero)
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name in STAGED_FIELDS:
+                staged = Staged.of(value) if isinstance(value, int | float) else value
+                if not isinstance(staged, Staged):
+                    raise ParameterError(f.name, value, "must be a number or start/cruise/stop")
+                object.__setattr__(self, f.name, staged)
+                for stage, v in zip(STAGES, staged.values(), strict=True):
+                    _finite(f"{f.name}.{stage}", v)
+            elif f.name == "first_swing":
+                if value not in ("left", "right"):
+                    raise ParameterError("first_swing", value, "must be 'left' or 'right'")
+            elif f.name == "ns":
+                if isinstance(value, bool) or not isinstance(value, int) or value < 2:
+                    raise ParameterError("ns", value, "must be an integer number of steps >= 2")
+            else:
+                _finite(f.name, value)
+        self._check_ranges()
+
+    def _check_ranges(self) -> None:
+        for name in ("T1", "T2", "T3"):
+            if getattr(self, name) <= 0.0:
+                raise ParameterError(name, getattr(self, name), "must be a duration > 0 s")
+        for name in ("Td", "T_before", "T_after"):
+            if getattr(self, name) < 0.0:
+                raise ParameterError(name, getattr(self, name), "must be a duration >= 0 s")
+        shortest = min(self.T1, self.T2, self.T3) if self.ns > 2 else min(self.T1, self.T3)
+        if shortest - self.Td < MIN_SINGLE_SUPPORT:
+            raise ParameterError(
+                "Td",
+                self.Td,
+                f"leaves less than {MIN_SINGLE_SUPPORT} s of single support in the shortest "
+                f"step ({shortest} s)",
+            )
+        for name in ("T1", "T3"):
+            if getattr(self, name) > MAX_START_RATIO * self.T2:
+                raise ParameterError(
+                    name,
+                    getattr(self, name),
+                    f"must be <= 4/3 T2 = {MAX_START_RATIO * self.T2:.6g} s, or the pelvis "
+                    "would move backwards during the start/stop stage",
+                )
+        if self.dx_p < 0.0:
+            raise ParameterError("dx_p", self.dx_p, "must be >= 0 m (the pelvis advances)")
+        if self.z_pini <= 0.0:
+            raise ParameterError("z_pini", self.z_pini, "must be a height above the floor > 0 m")
+        if self.y_fini < MIN_FOOT_HALF_SPACING:
+            raise ParameterError(
+                "y_fini", self.y_fini, f"must be >= {MIN_FOOT_HALF_SPACING} m or the soles overlap"
+            )
+        for name in ("dy_p", "dy_f"):
+            for stage, v in zip(STAGES, getattr(self, name).values(), strict=True):
+                if v < 0.0:
+                    raise ParameterError(f"{name}.{stage}", v, "must be >= 0 m")
+        for stage, v in zip(STAGES, self.dz_f.values(), strict=True):
+            if v <= 0.0:
+                raise ParameterError(f"dz_f.{stage}", v, "the foot lift must be > 0 m")
+        for name in ANGLE_FIELDS:
+            value = getattr(self, name)
+            for v in value.values() if isinstance(value, Staged) else (value,):
+                if abs(v) > MAX_ANGLE:
+                    raise ParameterError(name, v, "must be within +-45 degrees (+-0.785 rad)")
+
+    # -- derived quantities ------------------------------------------------------------------
+    @property
+    def n_cruise(self) -> int:
+        """Number of cruise steps (ns - 2)."""
+        return self.ns - 2
+
+    @property
+    def duration(self) -> float:
+        """Total walk time [s]."""
+        return self.T_before + self.T1 + self.n_cruise * self.T2 + self.T3 + self.T_after
+
+    @property
+    def distance(self) -> float:
+        """Pelvis advance over the walk [m]: (ns - 1) S_x."""
+        return (self.ns - 1) * self.dx_p
+
+    def replace(self, **changes: Any) -> GaitParams:
+        """A copy with some fields changed (validated again)."""
+        data = {f.name: getattr(self, f.name) for f in fields(self)} | changes
+        return GaitParams(**data)
+
+
+def _finite(name: str, value: Any) -> None:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise ParameterError(name, value, "must be a finite number")
