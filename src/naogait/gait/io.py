@@ -54,7 +54,7 @@ def params_from_dict(data: dict[str, Any], where: str = "gait") -> GaitParams:
             value = Staged(
                 *(_num(f"{key}.{s}", value[s]) * scale for s in ("start", "cruise", "stop"))
             )
-        elif key in ("ns", "first_swing"):
+        elif key in ("ns", "first_swing", "free_foot_yaw"):
             pass
         else:
             value = _num(key, value) * scale
@@ -108,6 +108,8 @@ def dump_gait(
             text = (
                 f"{{ start = {_fmt(s.start)}, cruise = {_fmt(s.cruise)}, stop = {_fmt(s.stop)} }}"
             )
+        elif f.name == "free_foot_yaw":
+            text = "true" if value else "false"
         elif f.name == "first_swing":
             text = f'"{value}"'
         elif f.name == "ns":

@@ -13,7 +13,9 @@ docs/gait.md; in short (per step k of ns: start, ns - 2 cruise steps, stop):
   cruise step ``dx_p`` (S_x of (6.1)) [m]; lateral sway ``dy_p`` [m], vertical oscillation
   ``dz_p`` [m] and angle oscillations ``dlambda_p, dmu_p, dnu_p`` [rad];
 * free foot: ankles ``y_fini`` [m] either side of the walking line; lateral excursion ``dy_f``
-  [m], lift ``dz_f`` [m], angle oscillations ``dlambda_f, dmu_f, dnu_f`` [rad].
+  [m], lift ``dz_f`` [m], angle oscillations ``dlambda_f, dmu_f, dnu_f`` [rad];
+  ``free_foot_yaw``: the foot's yaw is not imposed, only that it is flat (the thesis's
+  elementary gait, (5.4)); the coupled IK may then turn it.
 
 The oscillation amplitudes are :class:`Staged` (one value per stage: start, cruise, stop).
 """
@@ -116,6 +118,7 @@ class GaitParams:
     dlambda_f: Staged = field(default_factory=_zero)
     dmu_f: Staged = field(default_factory=_zero)
     dnu_f: Staged = field(default_factory=_zero)
+    free_foot_yaw: bool = False
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -127,6 +130,9 @@ class GaitParams:
                 object.__setattr__(self, f.name, staged)
                 for stage, v in zip(STAGES, staged.values(), strict=True):
                     _finite(f"{f.name}.{stage}", v)
+            elif f.name == "free_foot_yaw":
+                if not isinstance(value, bool):
+                    raise ParameterError("free_foot_yaw", value, "must be true or false")
             elif f.name == "first_swing":
                 if value not in ("left", "right"):
                     raise ParameterError("first_swing", value, "must be 'left' or 'right'")
