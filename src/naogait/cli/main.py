@@ -10,7 +10,15 @@ import sys
 from collections.abc import Sequence
 
 from naogait import __version__
-from naogait.cli import demo_cmd, fk_cmd, gait_cmd, joints_cmd, model_cmd, stand_cmd
+from naogait.cli import (
+    demo_cmd,
+    fk_cmd,
+    gait_cmd,
+    identify_cmd,
+    joints_cmd,
+    model_cmd,
+    stand_cmd,
+)
 from naogait.cli.common import Parser, fail
 from naogait.errors import NaogaitError
 
@@ -23,7 +31,7 @@ def build_parser() -> Parser:
     parser.add_argument("--version", action="version", version=f"naogait {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
     sub.required = True
-    for module in (demo_cmd, model_cmd, fk_cmd, gait_cmd, joints_cmd, stand_cmd):
+    for module in (demo_cmd, model_cmd, fk_cmd, gait_cmd, joints_cmd, identify_cmd, stand_cmd):
         module.add_parser(sub)
     return parser
 

@@ -161,19 +161,32 @@ def _sway(s: Schedule, t: np.ndarray) -> tuple[np.ndarray, ...]:
 def _step_bumps(
     t: np.ndarray, t0: np.ndarray, t1: np.ndarray, amp: np.ndarray
 ) -> tuple[np.ndarray, ...]:
-    """Sum over steps of amp_k * bump over [t0_k, t1_k] (zero outside), with derivatives.
+    """amp_k * bump over [t0_k, t1_k) for the step k containing each sample (zero outside),
+    with derivatives. The intervals must be sorted and disjoint. amp has shape (ns, m);
+    returns three (N, m) arrays."""
+    k = np.clip(np.searchsorted(t0, t, side="right") - 1, 0, len(t0) - 1)
+    inside = (t >= t0[k]) & (t < t1[k])
+    dt = t1[k] - t0[k]
+    b0, b1, b2 = profiles.bump(np.where(inside, (t - t0[k]) / dt, 0.0))
+    a = amp[k] * inside[:, None]
+    return b0[:, None] * a, (b1 / dt)[:, None] * a, (b2 / dt**2)[:, None] * a
 
-    amp has shape (ns, m): m channels; returns three (N, m) arrays."""
-    out = [np.zeros((len(t), amp.shape[1])) for _ in range(3)]
-    for k in range(len(t0)):
-        m = (t >= t0[k]) & (t < t1[k])
-        if not m.any():
-            continue
-        dt = t1[k] - t0[k]
-        b = profiles.bump((t[m] - t0[k]) / dt)
-        for j, scale in enumerate((1.0, 1.0 / dt, 1.0 / dt**2)):
-            out[j][m] += b[j][:, None] * scale * amp[k]
-    return tuple(out)
+
+def _swing_x(t: np.ndarray, s: Schedule, mine: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Ankle x of one foot: on its footprint, or a cycloid between two during its swings."""
+    lift, end = s.t_lift[mine], s.t_end[mine]
+    x_from, x_to = s.x_from[mine], s.x_to[mine]
+    if len(lift) == 0:
+        z = np.zeros_like(t)
+        return z, z, z
+    k = np.searchsorted(lift, t, side="right") - 1
+    kc = np.clip(k, 0, len(lift) - 1)
+    swinging = (k >= 0) & (t < end[kc])
+    dt = end[kc] - lift[kc]
+    cv, c1, c2 = profiles.cycloid(np.where(swinging, (t - lift[kc]) / dt, 0.0))
+    d = (x_to[kc] - x_from[kc]) * swinging
+    rest = np.where(k >= 0, x_to[kc], 0.0)
+    return np.where(swinging, x_from[kc] + d * cv, rest), d * c1 / dt, d * c2 / dt**2
 
 
 def evaluate(p: GaitParams, t: np.ndarray) -> GaitTrajectory:
@@ -214,17 +227,8 @@ def evaluate(p: GaitParams, t: np.ndarray) -> GaitTrajectory:
         mine = np.array([sw == side for sw in s.swing])
         n = len(t)
         pos, vel, acc = np.zeros((n, 3)), np.zeros((n, 3)), np.zeros((n, 3))
-        # x: at each footprint until lifted, then a cycloid to the next one
+        pos[:, 0], vel[:, 0], acc[:, 0] = _swing_x(t, s, mine)
         steps = np.flatnonzero(mine)
-        pos[:, 0] = 0.0
-        for k in steps:
-            after = t >= s.t_end[k]
-            pos[after, 0] = s.x_to[k]
-            m = (t >= s.t_lift[k]) & (t < s.t_end[k])
-            dt = s.t_end[k] - s.t_lift[k]
-            cv, c1, c2 = profiles.cycloid((t[m] - s.t_lift[k]) / dt)
-            d = s.x_to[k] - s.x_from[k]
-            pos[m, 0], vel[m, 0], acc[m, 0] = s.x_from[k] + d * cv, d * c1 / dt, d * c2 / dt**2
         amp = np.zeros((ns, 5))
         for k in steps:
             i = stage_idx[k]
@@ -241,14 +245,14 @@ def evaluate(p: GaitParams, t: np.ndarray) -> GaitTrajectory:
         feet[side] = Track(pos, vel, acc, f0[:, 2:], f1[:, 2:], f2[:, 2:])
 
     # ---- labels ---------------------------------------------------------------------------
-    phase = np.zeros(len(t), dtype=np.int8)
-    stage = np.where(t < s.t_start[0], 0, np.where(t >= s.t_end[-1], 4, 0)).astype(np.int8)
-    for j in range(ns):
-        in_step = (t >= s.t_start[j]) & (t < s.t_end[j])
-        stage[in_step] = 1 + stage_idx[j]
-        ss = (t >= s.t_lift[j]) & (t < s.t_end[j])
-        phase[ss] = PHASES.index("right" if s.swing[j] == "left" else "left")
-    return GaitTrajectory(p, s, t, pelvis, feet["left"], feet["right"], phase, stage)
+    step = np.clip(np.searchsorted(s.t_start, t, side="right") - 1, 0, ns - 1)
+    stage = np.where(t < s.t_start[0], 0, np.where(t >= s.t_end[-1], 4, 1 + stage_idx[step]))
+    support_code = np.array([PHASES.index("right" if sw == "left" else "left") for sw in s.swing])
+    ss = (t >= s.t_lift[step]) & (t < s.t_end[step])
+    phase = np.where(ss, support_code[step], 0).astype(np.int8)
+    return GaitTrajectory(
+        p, s, t, pelvis, feet["left"], feet["right"], phase, stage.astype(np.int8)
+    )
 
 
 def sample_times(p: GaitParams, rate: float = DEFAULT_RATE) -> np.ndarray:

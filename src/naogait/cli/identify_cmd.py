@@ -1,0 +1,65 @@
+"""``naogait identify joints.csv -o gait.toml``: fit the cycloidal gait to a recording."""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from naogait.cli.common import to_json
+from naogait.cli.gait_cmd import params_table
+from naogait.files import write_atomic
+from naogait.gait.identify import LIFT_THRESHOLD, identify_joints, read_joints_csv
+from naogait.gait.io import dump_gait
+
+
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser("identify", help="fit the cycloidal gait parameters to joint recordings")
+    p.add_argument("recording", help="CSV: a time column [s] and NAOqi joint columns [rad]")
+    p.add_argument("-o", "--output", metavar="TOML", help="write the identified gait here")
+    p.add_argument("--name", default="identified", help="gait name written in the file")
+    p.add_argument(
+        "--lift-threshold",
+        type=float,
+        default=LIFT_THRESHOLD * 1e3,
+        metavar="MM",
+        help="a foot this far above the other sole's plane is in the air [mm]",
+    )
+    p.add_argument(
+        "--free-foot-yaw",
+        action="store_true",
+        help="mark the gait as leaving the foot yaw free (elementary gait)",
+    )
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    t, q = read_joints_csv(args.recording)
+    result = identify_joints(t, q, args.lift_threshold * 1e-3, args.free_foot_yaw)
+    if args.output:
+        write_atomic(
+            args.output, dump_gait(result.params, args.name, f"identified from {args.recording}")
+        )
+    info = {
+        "samples": len(t),
+        "steps": result.params.ns,
+        "first_swing": result.params.first_swing,
+        "fit_rms_position_m": result.rms_position,
+        "fit_rms_angle_rad": result.rms_angle,
+        "parameters": params_table(result.params),
+    }
+    if args.json:
+        print(to_json(info))
+        return 0
+    print(
+        f"identified {result.params.ns} steps from {len(t)} samples "
+        f"(first swing: {result.params.first_swing})"
+    )
+    print(
+        f"fit residual: {result.rms_position * 1e3:.4f} mm RMS position, "
+        f"{np.degrees(result.rms_angle):.4f} deg RMS angle"
+    )
+    if args.output:
+        print(f"wrote {args.output}")
+    return 0

@@ -1,0 +1,108 @@
+"""Identification round trips: generate -> (poses | joints -> CSV) -> identify.
+
+Required accuracy (issue): every parameter within 0.5 mm, 0.2 deg, 1 ms.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import fields
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import Phase, given, settings
+
+from naogait.cli.joints_cmd import joints_csv
+from naogait.errors import NaogaitError, ParameterError
+from naogait.gait.identify import (
+    ObservedPoses,
+    identify_joints,
+    identify_poses,
+    poses_from_joints,
+    read_joints_csv,
+)
+from naogait.gait.params import ANGLE_FIELDS, LENGTH_FIELDS, GaitParams, Staged
+from naogait.gait.presets import load_gait
+from naogait.gait.trajectory import generate
+from naogait.kinematics.joints import gait_joints
+from tests.gait.strategies import gait_params
+
+TOL_LENGTH, TOL_ANGLE, TOL_TIME = 0.5e-3, math.radians(0.2), 1e-3
+
+
+def assert_recovered(truth: GaitParams, found: GaitParams) -> None:
+    for f in fields(GaitParams):
+        a, b = getattr(truth, f.name), getattr(found, f.name)
+        tol = (
+            TOL_LENGTH
+            if f.name in LENGTH_FIELDS
+            else TOL_ANGLE
+            if f.name in ANGLE_FIELDS
+            else TOL_TIME
+        )
+        if isinstance(a, Staged):
+            stages = [0, 2] if truth.ns == 2 else [0, 1, 2]  # no cruise, nothing to identify
+            for i in stages:
+                assert abs(a.values()[i] - b.values()[i]) < tol, (f.name, i, a, b)
+        elif isinstance(a, float):
+            if f.name == "T2" and truth.ns == 2 and truth.dx_p < 1e-6:
+                continue  # no cruise and no advance: T2 has no effect at all
+            assert abs(a - b) < tol, (f.name, a, b)
+        else:
+            assert a == b, (f.name, a, b)
+
+
+def _observed(p: GaitParams) -> ObservedPoses:
+    tr = generate(p)
+    return ObservedPoses(
+        tr.t, tr.pelvis.pos, tr.pelvis.ang, tr.lfoot.pos, tr.lfoot.ang, tr.rfoot.pos, tr.rfoot.ang
+    )
+
+
+@settings(max_examples=8, deadline=None, phases=(Phase.explicit, Phase.reuse, Phase.generate))
+@given(gait_params())
+def test_round_trip_from_poses(p: GaitParams) -> None:
+    p = p.replace(T_after=max(p.T_after, 0.05))
+    result = identify_poses(_observed(p))
+    assert_recovered(p, result.params)
+    assert result.rms_position < 1e-5  # m
+
+
+@pytest.mark.parametrize("name", ["elementary", "aldebaran", "double-support"])
+def test_round_trip_through_joints_and_csv(name: str, tmp_path: Path) -> None:
+    """generate -> coupled IK -> CSV (as recorded from ALMemory) -> identify."""
+    params, _ = load_gait(name)
+    jt = gait_joints(generate(params))
+    path = tmp_path / "joints.csv"
+    path.write_text(joints_csv(jt))
+    t, q = read_joints_csv(str(path))
+    result = identify_joints(t, q, free_foot_yaw=params.free_foot_yaw)
+    assert_recovered(params, result.params)
+
+
+def test_world_poses_from_joints_are_exact() -> None:
+    """FK + support chaining rebuilds the gait's world poses (1e-12 m)."""
+    tr = generate(load_gait("oscillating")[0])
+    jt = gait_joints(tr)
+    obs = poses_from_joints(jt.t, jt.q)
+    assert np.abs(obs.pelvis_pos - tr.pelvis.pos).max() < 1e-12
+    assert np.abs(obs.lfoot_pos - tr.lfoot.pos).max() < 1e-12
+    assert np.abs(obs.rfoot_pos - tr.rfoot.pos).max() < 1e-12
+
+
+def test_standing_still_is_not_a_walk() -> None:
+    t = np.linspace(0.0, 1.0, 101)
+    q = np.zeros((101, 24))
+    with pytest.raises(NaogaitError, match="swing"):
+        identify_joints(t, q)
+
+
+def test_bad_recordings(tmp_path: Path) -> None:
+    f = tmp_path / "r.csv"
+    f.write_text("time,LHipPitch\n0,0\n0.01,0\n")
+    with pytest.raises(ParameterError, match="misses the leg joints LHipYawPitch"):
+        read_joints_csv(str(f))
+    f.write_text("stamp,LHipPitch\n0,0\n")
+    with pytest.raises(ParameterError, match="time"):
+        read_joints_csv(str(f))
