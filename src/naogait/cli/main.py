@@ -18,6 +18,7 @@ from naogait.cli import (
     joints_cmd,
     model_cmd,
     stand_cmd,
+    zmp_cmd,
 )
 from naogait.cli.common import Parser, fail
 from naogait.errors import NaogaitError
@@ -31,7 +32,16 @@ def build_parser() -> Parser:
     parser.add_argument("--version", action="version", version=f"naogait {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
     sub.required = True
-    for module in (demo_cmd, model_cmd, fk_cmd, gait_cmd, joints_cmd, identify_cmd, stand_cmd):
+    for module in (
+        demo_cmd,
+        model_cmd,
+        fk_cmd,
+        gait_cmd,
+        joints_cmd,
+        identify_cmd,
+        zmp_cmd,
+        stand_cmd,
+    ):
         module.add_parser(sub)
     return parser
 

@@ -1,0 +1,109 @@
+"""Dynamics of a whole gait: joint torques, ground wrench, ZMP (two ways), per-foot ZMP in
+double support, and the ZMP margin in the support polygon (``naogait zmp GAIT``)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from naogait.dynamics import margin, zmp
+from naogait.dynamics.newton_euler import inverse_dynamics
+from naogait.gait import profiles
+from naogait.gait.trajectory import PHASES, GaitTrajectory
+from naogait.kinematics.joints import JointTrajectory
+from naogait.model.inertial import TOTAL_MASS
+
+
+@dataclass(frozen=True)
+class GaitDynamics:
+    """Model dynamics of a walk (N samples).
+
+    Attributes:
+        t: times [s]. tau: joint torques [N m] (N, 24). force/moment: ground wrench on the
+        support foot, world frame, moment about the world origin [N, N m] (N, 3).
+        zmp: ZMP from the ground wrench [m] (N, 2); zmp_centroidal: the same from the momenta.
+        foot_zmp: per-foot centre of pressure [m] (N, 2, 2) (index 0 left, 1 right);
+        load: share of the weight on each foot (N, 2) (0 for a foot in the air, whose foot_zmp
+        is then its sole centroid). margin: signed distance of the ZMP to the support polygon
+        boundary [m] (N,), positive inside. com: centre of mass [m] (N, 3).
+    """
+
+    t: np.ndarray
+    tau: np.ndarray
+    force: np.ndarray
+    moment: np.ndarray
+    zmp: np.ndarray
+    zmp_centroidal: np.ndarray
+    foot_zmp: np.ndarray
+    load: np.ndarray
+    margin: np.ndarray
+    com: np.ndarray
+
+
+def load_sharing(traj: GaitTrajectory) -> np.ndarray:
+    """Weight share of the left foot per sample (N,): 1/0 in single support; in each double
+    support a cycloidal transfer to the new support foot; from 1/2 at rest before the walk and
+    back to 1/2 after it (docs/dynamics.md)."""
+    s, t = traj.schedule, traj.t
+    left = np.where(traj.phase == PHASES.index("left"), 1.0, 0.0)
+    support_left = np.array([sw == "right" for sw in s.swing], dtype=float)
+    # (start, end, share at start, share at end) of every both-feet-down interval
+    spans = [(0.0, float(s.t_lift[0]), 0.5, support_left[0])]
+    for k in range(1, traj.params.ns):
+        spans.append(
+            (float(s.t_start[k]), float(s.t_lift[k]), support_left[k - 1], support_left[k])
+        )
+    spans.append((float(s.t_end[-1]), float(s.duration), support_left[-1], 0.5))
+    for a, b, l0, l1 in spans:
+        m = (t >= a) & ((t < b) | ((b >= s.duration) & (t <= b)))
+        if b > a and m.any():
+            left[m] = l0 + (l1 - l0) * profiles.cycloid((t[m] - a) / (b - a))[0]
+    return left
+
+
+def gait_dynamics(
+    traj: GaitTrajectory, jt: JointTrajectory, armature: np.ndarray | None = None
+) -> GaitDynamics:
+    """Inverse dynamics rooted at the support foot of each sample, ZMP and margins."""
+    T_sole = {side: traj.T_world_sole(side) for side in ("left", "right")}
+    sl = jt.support_left
+    T_support = np.where(sl[:, None, None], T_sole["left"], T_sole["right"])
+    res = inverse_dynamics(jt.q, jt.qd, jt.qdd, sl, T_support, armature)
+    p = zmp.zmp_from_wrench(res.force, res.moment)
+    pc = zmp.zmp_centroidal(res.com, res.com_acc, res.hdot, TOTAL_MASS)
+    share = load_sharing(traj)
+    centres = np.stack(
+        [
+            margin.sole_centroid(T_sole["left"], "left"),
+            margin.sole_centroid(T_sole["right"], "right"),
+        ],
+        axis=1,
+    )
+    load = np.stack([share, 1.0 - share], axis=1)
+    # common offset d so that the load-weighted mean of the feet's CoPs is the ZMP
+    d = p - np.einsum("nf,nfi->ni", load, centres)
+    foot_zmp = np.where(load[..., None] > 0.0, centres + d[:, None], centres)
+    corners_l = margin.sole_corners(T_sole["left"], "left")
+    corners_r = margin.sole_corners(T_sole["right"], "right")
+    polygon = np.where(
+        (share >= 1.0)[:, None, None],
+        np.concatenate([corners_l, corners_l], 1),
+        np.where(
+            (share <= 0.0)[:, None, None],
+            np.concatenate([corners_r, corners_r], 1),
+            np.concatenate([corners_l, corners_r], 1),
+        ),
+    )
+    return GaitDynamics(
+        traj.t,
+        res.tau,
+        res.force,
+        res.moment,
+        p,
+        pc,
+        foot_zmp,
+        load,
+        margin.signed_distance(p, polygon),
+        res.com,
+    )
