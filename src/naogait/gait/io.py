@@ -82,7 +82,8 @@ def load_gait_file(path: str | Path) -> tuple[GaitParams, dict[str, str]]:
 
 
 def _fmt(x: float) -> str:
-    text = f"{x:.10g}"
+    """Shortest text that reads back as the same float."""
+    text = repr(float(x))
     return text if any(ch in text for ch in ".en") else text + ".0"
 
 
