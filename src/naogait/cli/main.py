@@ -17,6 +17,7 @@ from naogait.cli import (
     identify_cmd,
     joints_cmd,
     model_cmd,
+    simulate_cmd,
     stand_cmd,
     zmp_cmd,
 )
@@ -39,6 +40,7 @@ def build_parser() -> Parser:
         gait_cmd,
         joints_cmd,
         identify_cmd,
+        simulate_cmd,
         zmp_cmd,
         stand_cmd,
     ):

@@ -3,9 +3,12 @@
 No official servo gains are published. The values below are naogait's documented choices
 (docs/robot-model.md, "Servos"), overridable through :class:`ServoParams`:
 
-* position gain ``kp`` [N m/rad] per joint group, strong enough to hold the robot within a
-  few millimetres (a Nao at stiffness 1.0 is a stiff servo), and capped by each joint's
-  maximum torque (:data:`naogait.model.constants.MAX_TORQUE`);
+* position gain ``kp`` [N m/rad] per joint group: a geared position servo at full stiffness
+  (NAOqi stiffness 1.0) reaches its torque limit within about a degree of error:
+  250 for the legs (3.0-3.3 N m at 0.7 deg), 100 for the arms, 60 for the head; the force is
+  capped at each joint's maximum torque (:data:`naogait.model.constants.MAX_TORQUE`). Stiffer
+  legs (400) vibrate on the floor with the 2 ms step; softer ones (60) cannot keep the
+  chapter-7 gaits up (docs/simulation.md);
 * viscous damping [N m s/rad];
 * armature = rotor inertia x gear ratio^2 [kg m^2], with an estimated rotor inertia of the
   Nao's small coreless DC motors (:data:`ROTOR_INERTIA`).
@@ -43,10 +46,10 @@ class ServoParams:
     """
 
     kp: MappingProxyType[str, float] = field(
-        default_factory=lambda: MappingProxyType({"leg": 60.0, "arm": 15.0, "head": 8.0})
+        default_factory=lambda: MappingProxyType({"leg": 250.0, "arm": 100.0, "head": 60.0})
     )
     damping: MappingProxyType[str, float] = field(
-        default_factory=lambda: MappingProxyType({"leg": 0.3, "arm": 0.1, "head": 0.05})
+        default_factory=lambda: MappingProxyType({"leg": 1.0, "arm": 0.3, "head": 0.2})
     )
     rotor_inertia: float = ROTOR_INERTIA
 
@@ -60,6 +63,15 @@ class ServoParams:
                     raise ParameterError(f"{attr}[{k}]", v, "must be a finite number >= 0")
         if not (self.rotor_inertia >= 0.0):
             raise ParameterError("rotor_inertia", self.rotor_inertia, "must be >= 0 kg m^2")
+
+    def __hash__(self) -> int:
+        return hash(
+            (
+                tuple(sorted(self.kp.items())),
+                tuple(sorted(self.damping.items())),
+                self.rotor_inertia,
+            )
+        )
 
     def joint_kp(self, joint: str) -> float:
         """Position gain of one joint [N m/rad]."""

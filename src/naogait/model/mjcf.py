@@ -15,6 +15,8 @@ from __future__ import annotations
 
 from xml.sax.saxutils import quoteattr
 
+import numpy as np
+
 from naogait.model import constants as c
 from naogait.model import tree
 from naogait.model.actuation import ServoParams
@@ -62,7 +64,7 @@ def _geoms(body: str) -> list[str]:
             f'fromto="0 0 0 0.05 0 -0.01" {other}/>'
         ]
     if body.endswith("_ankle"):
-        side = "left" if body[0] == "l" else "right"
+        side: c.Side = "left" if body[0] == "l" else "right"
         x0, x1, y0, y1 = (
             c.SOLE_RECT_LEFT
             if side == "left"
@@ -87,8 +89,52 @@ def _geoms(body: str) -> list[str]:
         for fsr in c.FSR_NAMES[side]:
             x, y = c.FSR_POSITIONS[fsr]
             sites.append(f'<site name="{fsr}" pos="{_f(x, y, -c.FOOT_HEIGHT)}" size="0.004"/>')
+        for fsr, (zx0, zx1, zy0, zy1) in fsr_zones(side).items():
+            sites.append(
+                f'<site name="{fsr}_zone" type="box" group="4" rgba="0 0 0 0" '
+                f'size="{_f((zx1 - zx0) / 2, (zy1 - zy0) / 2, 0.006)}" '
+                f'pos="{_f((zx1 + zx0) / 2, (zy1 + zy0) / 2, -c.FOOT_HEIGHT)}"/>'
+            )
         return [sole, *sites]
     return []
+
+
+def fsr_zones(side: c.Side) -> dict[str, tuple[float, float, float, float]]:
+    """The sole rectangle cut into the 4 regions each FSR senses: (x0, x1, y0, y1) [m] in the
+    sole frame, split halfway between the front and rear, and the left and right FSRs; each
+    region holds one corner of the sole box."""
+    x0, x1, y0, y1 = (
+        c.SOLE_RECT_LEFT
+        if side == "left"
+        else (c.SOLE_RECT_LEFT[0], c.SOLE_RECT_LEFT[1], -c.SOLE_RECT_LEFT[3], -c.SOLE_RECT_LEFT[2])
+    )
+    names = c.FSR_NAMES[side]
+    pos = np.array([c.FSR_POSITIONS[n] for n in names])  # FL, FR, RL, RR
+    xs = 0.5 * (pos[:2, 0].mean() + pos[2:, 0].mean())
+    ys = 0.5 * (pos[[0, 2], 1].mean() + pos[[1, 3], 1].mean())
+    # reach 5 mm beyond the sole so that its corners (where MuJoCo puts box-plane contacts)
+    # lie strictly inside one region each
+    x0, x1, y0, y1 = x0 - 0.005, x1 + 0.005, y0 - 0.005, y1 + 0.005
+    return {
+        names[0]: (xs, x1, ys, y1),
+        names[1]: (xs, x1, y0, ys),
+        names[2]: (x0, xs, ys, y1),
+        names[3]: (x0, xs, y0, ys),
+    }
+
+
+def _sensors() -> list[str]:
+    out = ["  <sensor>"]
+    for side in ("left", "right"):
+        for fsr in c.FSR_NAMES[side]:
+            out.append(f'    <touch name="{fsr}" site="{fsr}_zone"/>')
+    for site in ("torso", "l_sole", "r_sole"):
+        out.append(f'    <framepos name="{site}_pos" objtype="site" objname="{site}"/>')
+        out.append(f'    <framequat name="{site}_quat" objtype="site" objname="{site}"/>')
+    for name in c.MOTOR_NAMES:
+        out.append(f'    <actuatorfrc name="{name}_torque" actuator="{name}"/>')
+    out.append("  </sensor>")
+    return out
 
 
 def _body_xml(
@@ -160,6 +206,7 @@ def build_mjcf(servo: ServoParams | None = None, timestep: float = TIMESTEP) -> 
             "  <actuator>",
             *actuators,
             "  </actuator>",
+            *_sensors(),
             "</mujoco>",
             "",
         ]

@@ -1,0 +1,72 @@
+"""MuJoCo playback: FSR weight, standing CoP vs the model ZMP, determinism, batches, presets."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from naogait.dynamics.newton_euler import inverse_dynamics
+from naogait.dynamics.zmp import zmp_from_wrench
+from naogait.gait.params import Staged
+from naogait.gait.presets import load_gait
+from naogait.gait.trajectory import generate
+from naogait.kinematics.joints import gait_joints
+from naogait.model import constants as c
+from naogait.model.inertial import TOTAL_MASS
+from naogait.sim.playback import simulate, simulate_batch
+from naogait.sim.result import _rot
+
+WEIGHT = TOTAL_MASS * c.GRAVITY
+
+
+@pytest.fixture(scope="module")
+def standing():
+    p = load_gait("double-support")[0].replace(ns=2, dx_p=0.0, T_before=2.0,
+                                               dy_p=Staged(0.0, 0.0, 0.0))
+    return simulate(gait_joints(generate(p)))
+
+
+def test_standing_fsr_sum_is_the_body_weight(standing) -> None:
+    quiet = standing.t < 1.5
+    total = standing.fsr_raw[quiet].sum(axis=1)
+    assert np.all(np.abs(total / WEIGHT - 1.0) < 0.01)  # +-1 %
+
+
+def test_standing_cop_equals_the_model_zmp(standing) -> None:
+    """The simulated CoP equals the model ZMP (Newton-Euler, static) of the simulated posture
+    on the simulated sole pose, to 2 mm."""
+    quiet = np.flatnonzero(standing.t < 1.5)[::10]
+    T = np.tile(np.eye(4), (len(quiet), 1, 1))
+    T[:, :3, :3] = _rot(standing.sole_quat[quiet, 1])
+    T[:, :3, 3] = standing.sole_pos[quiet, 1]
+    z = np.zeros((len(quiet), c.N_JOINTS))
+    res = inverse_dynamics(standing.q[quiet], z, z, np.zeros(len(quiet), bool), T)
+    model = zmp_from_wrench(res.force, res.moment)
+    assert np.abs(standing.zmp_contact[quiet] - model).max() < 2e-3
+
+
+def test_identical_inputs_give_bit_identical_results() -> None:
+    jt = gait_joints(generate(load_gait("oscillating")[0]))
+    a, b = simulate(jt), simulate(jt)
+    for name in ("fsr", "zmp_contact", "torso_pos", "q"):
+        assert np.array_equal(getattr(a, name), getattr(b, name))
+
+
+def test_batch_on_two_threads_equals_single_runs() -> None:
+    jts = [gait_joints(generate(load_gait(n)[0])) for n in ("oscillating", "elementary")]
+    batch = simulate_batch(jts, threads=2)
+    for jt, r in zip(jts, batch, strict=True):
+        single = simulate(jt)
+        assert np.array_equal(single.zmp_contact, r.zmp_contact)
+        assert single.fell == r.fell
+
+
+@pytest.mark.slow
+def test_presets_walk_or_fall_as_reported() -> None:
+    """Measured with the default servos: the chapter-7 gaits walk about a metre; the
+    elementary gait (no lateral sway) falls sideways within its first steps."""
+    ald = simulate(gait_joints(generate(load_gait("aldebaran")[0])))
+    assert not ald.fell and ald.distance > 0.8
+    assert abs(ald.lateral_deviation) < 0.1
+    ele = simulate(gait_joints(generate(load_gait("elementary")[0])))
+    assert ele.fell and ele.t_fall < 2.0
