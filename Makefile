@@ -20,7 +20,7 @@ $(STAMP): pyproject.toml | $(BIN)/python
 install: $(STAMP)
 
 demo: install
-	$(BIN)/naogait demo --out $(OUT)
+	$(BIN)/naogait demo --out $(OUT) --report report
 
 lint: install
 	$(BIN)/ruff check src tests benchmarks tools

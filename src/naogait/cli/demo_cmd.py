@@ -1,7 +1,8 @@
 """``naogait demo``: the main job of ``make demo``, the most complete pipeline that exists.
 
-Today: build the robot model (MJCF + URDF), check it (mass, MDH vs MuJoCo kinematics), and
-simulate it standing in the initial walking posture. Later stages extend it.
+Build the robot model (MJCF + URDF), check it (mass, MDH vs MuJoCo kinematics), simulate it
+standing in the initial walking posture, then run the main job, ``naogait compare`` of the
+three chapter-7 gaits, writing report/index.html.
 """
 
 from __future__ import annotations
@@ -13,19 +14,22 @@ import mujoco
 import numpy as np
 
 from naogait.cli.common import to_json
+from naogait.cli.compare_cmd import DEFAULT_GAITS, compare, print_table
 from naogait.cli.model_cmd import summary
 from naogait.files import write_atomic
 from naogait.model import fk
 from naogait.model.mjcf import build_mjcf
 from naogait.model.posture import posture
 from naogait.model.urdf import build_urdf
+from naogait.report.compare import explanation
 from naogait.sim.model import sim_model
 from naogait.sim.stand import stand
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser("demo", help="run the main job (what `make demo` runs)")
-    p.add_argument("--out", default="build", help="output directory (created if missing)")
+    p.add_argument("--out", default="build", help="model files and summary (created if missing)")
+    p.add_argument("--report", default="report", help="comparison report directory")
     p.set_defaults(run=run)
 
 
@@ -80,4 +84,9 @@ def run(args: argparse.Namespace) -> int:
         f"max tilt {np.degrees(standing.max_tilt):.2f} deg"
     )
     print(f"  summary: {out / 'summary.json'}")
+    print("naogait compare (thesis chapter 7): aldebaran, double-support, optimized")
+    rows = compare(list(DEFAULT_GAITS), args.report, threads=2)
+    print_table(rows)
+    print(explanation(rows))
+    print(f"  report: {Path(args.report) / 'index.html'}")
     return 0

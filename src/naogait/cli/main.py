@@ -11,6 +11,7 @@ from collections.abc import Sequence
 
 from naogait import __version__
 from naogait.cli import (
+    compare_cmd,
     demo_cmd,
     fk_cmd,
     gait_cmd,
@@ -34,6 +35,7 @@ def build_parser() -> Parser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
     sub.required = True
     for module in (
+        compare_cmd,
         demo_cmd,
         model_cmd,
         fk_cmd,

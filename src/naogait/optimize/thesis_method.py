@@ -1,0 +1,45 @@
+"""The thesis's optimisation (7.5)-(7.9): simulate n gaits at chosen (W1, W2), fit the unit
+paraboloid, take its vertex, simulate the optimum."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from naogait.gait.params import GaitParams
+from naogait.optimize.objective import Evaluation, evaluate, with_variable
+from naogait.optimize.paraboloid import TABLE_7_2, ParaboloidFit, fit
+
+#: Default experiment points: the 7 (W1, W2) of Table 7.2 [mm].
+TABLE_7_2_POINTS = TABLE_7_2[:, :2].copy()
+
+
+@dataclass(frozen=True)
+class ThesisOptimisation:
+    """Points (n, 2) [thesis units], their evaluations, the fit, the optimum gait and its score."""
+
+    names: tuple[str, str]
+    points: np.ndarray
+    evaluations: tuple[Evaluation, ...]
+    fit: ParaboloidFit
+    optimum: GaitParams
+    optimum_evaluation: Evaluation
+
+
+def thesis_optimisation(
+    base: GaitParams,
+    names: tuple[str, str] = ("dy_p", "dz_f"),
+    points: np.ndarray = TABLE_7_2_POINTS,
+    threads: int = 2,
+) -> ThesisOptimisation:
+    """Run the method of chapter 7 around ``base`` (default W1 = dy_p, W2 = dz_f)."""
+    gaits = [with_variable(with_variable(base, names[0], w1), names[1], w2) for w1, w2 in points]
+    evals = evaluate(gaits, threads)
+    F = np.array([e.objective for e in evals])
+    fitted = fit(points, F)
+    w1, w2 = fitted.optimum
+    best = with_variable(with_variable(base, names[0], w1), names[1], w2)
+    return ThesisOptimisation(
+        names, points, tuple(evals), fitted, best, evaluate([best], threads)[0]
+    )

@@ -1,0 +1,99 @@
+"""The thesis's stability indices (7.1)-(7.4) and ZMP margin statistics per step.
+
+For step k, the n_mp ZMP samples of its single-support phase and their distances delta_j to the
+centroid C0 of the support sole: delta_k* = mean + (population) standard deviation (7.1)-(7.3).
+Per foot, delta_w* = mean + standard deviation of the delta_k* of the steps on that foot (7.4).
+C0 is the centroid of naogait's sole rectangle (docs/stability.md). Smaller is more stable.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from naogait.dynamics.margin import signed_distance, sole_corners
+from naogait.gait.schedule import Schedule
+
+
+@dataclass(frozen=True)
+class StepIndex:
+    """One step: ``support`` foot, number of samples, delta_k* [m] with its mean and std,
+    and the ZMP margin in the support sole (min and mean) [m]."""
+
+    step: int
+    support: str
+    samples: int
+    delta_k: float
+    mean: float
+    std: float
+    margin_min: float
+    margin_mean: float
+
+
+@dataclass(frozen=True)
+class StabilityReport:
+    """Per-step indices and delta_w* per foot [m] (NaN-free: 0 when a foot has no step)."""
+
+    steps: tuple[StepIndex, ...]
+    delta_w: dict[str, float]
+
+    @property
+    def delta_w_mean(self) -> float:
+        """Mean of the two feet's delta_w* [m] (the optimisation objective)."""
+        return 0.5 * (self.delta_w["right"] + self.delta_w["left"])
+
+
+def mean_plus_std(x: np.ndarray) -> tuple[float, float, float]:
+    """(mean + std, mean, std) with the population std of (7.3); order-invariant."""
+    x = np.asarray(x, dtype=float)
+    m = float(np.mean(x))
+    s = float(np.sqrt(np.mean((x - m) ** 2)))
+    return m + s, m, s
+
+
+def step_indices(
+    t: np.ndarray,
+    zmp: np.ndarray,
+    T_world_sole: dict[str, np.ndarray],
+    schedule: Schedule,
+    valid: np.ndarray | None = None,
+) -> StabilityReport:
+    """delta_k*, delta_w* and margins from ZMP samples.
+
+    Args:
+        t: sample times [s] (N,), on the gait's clock.
+        zmp: ZMP [m] (N, 2).
+        T_world_sole: per side, the world pose of the sole at each sample (N, 4, 4).
+        schedule: the gait's steps (single support of step k: [t_lift_k, t_end_k)).
+        valid: (N,) samples to use (e.g. before a fall); default all.
+    """
+    valid = np.ones(len(t), bool) if valid is None else np.asarray(valid, bool)
+    steps = []
+    for k, swing in enumerate(schedule.swing):
+        support = "right" if swing == "left" else "left"
+        m = (t >= schedule.t_lift[k]) & (t < schedule.t_end[k]) & valid
+        if m.sum() < 2:
+            continue
+        corners = sole_corners(T_world_sole[support][m], support)  # type: ignore[arg-type]
+        centroid = corners.mean(axis=1)
+        d = np.linalg.norm(zmp[m] - centroid, axis=1)
+        dk, mean, std = mean_plus_std(d)
+        margin = signed_distance(zmp[m], corners)
+        steps.append(
+            StepIndex(
+                k + 1,
+                support,
+                int(m.sum()),
+                dk,
+                mean,
+                std,
+                float(margin.min()),
+                float(margin.mean()),
+            )
+        )
+    delta_w = {}
+    for side in ("right", "left"):
+        dks = [s.delta_k for s in steps if s.support == side]
+        delta_w[side] = mean_plus_std(np.array(dks))[0] if dks else 0.0
+    return StabilityReport(tuple(steps), delta_w)
