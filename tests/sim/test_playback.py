@@ -21,8 +21,9 @@ WEIGHT = TOTAL_MASS * c.GRAVITY
 
 @pytest.fixture(scope="module")
 def standing():
-    p = load_gait("double-support")[0].replace(ns=2, dx_p=0.0, T_before=2.0,
-                                               dy_p=Staged(0.0, 0.0, 0.0))
+    p = load_gait("double-support")[0].replace(
+        ns=2, dx_p=0.0, T_before=2.0, dy_p=Staged(0.0, 0.0, 0.0)
+    )
     return simulate(gait_joints(generate(p)))
 
 

@@ -40,8 +40,8 @@ def print_table(rows: list[dict[str, object]]) -> None:
         th = r["thesis_F_eR_F_eL_mm"]
         thesis = f"{th[0]:.1f}/{th[1]:.1f}" if isinstance(th, tuple) else "-"
         print(
-            f"{str(r['gait']):16s} {v['delta_w_model_R_mm']:7.1f}/{v['delta_w_model_L_mm']:<7.1f}"
-            f" {v['delta_w_sim_R_mm']:7.1f}/{v['delta_w_sim_L_mm']:<7.1f} {str(r['fell']):>5s}"
+            f"{r['gait']!s:16s} {v['delta_w_model_R_mm']:7.1f}/{v['delta_w_model_L_mm']:<7.1f}"
+            f" {v['delta_w_sim_R_mm']:7.1f}/{v['delta_w_sim_L_mm']:<7.1f} {r['fell']!s:>5s}"
             f" {v['distance_m']:7.3f} {v['speed_m_s']:6.3f} {v['lateral_deviation_mm']:7.1f}"
             f" {v['energy_j']:6.1f} {v['charge_a_s']:6.1f} {thesis}"
         )

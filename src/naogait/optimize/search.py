@@ -1,0 +1,146 @@
+"""General gait optimisation with the simulation in the loop.
+
+Methods: ``paraboloid`` (the thesis's, :mod:`.thesis_method`) and ``de`` (SciPy's differential
+evolution over any chosen parameters with bounds, each generation simulated as one parallel
+batch). Every evaluation is appended to a JSON-lines results file; running again with the same
+file resumes: points already simulated are read back, not simulated again. The best gait is
+written as a TOML preset.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy.optimize import differential_evolution
+
+from naogait.errors import ParameterError
+from naogait.gait.params import GaitParams
+from naogait.optimize.objective import CANDIDATES, Evaluation, evaluate, with_variable
+
+#: Default bounds of the chapter-7 variables [mm or deg].
+DEFAULT_BOUNDS = {
+    "dy_p": (30.0, 60.0),
+    "dz_p": (-3.0, 3.0),
+    "dy_f": (0.0, 8.0),
+    "dz_f": (15.0, 30.0),
+    "dlambda_p": (-4.0, 4.0),
+}
+
+
+@dataclass(frozen=True)
+class SearchResult:
+    """Best point (thesis units), its evaluation, the best gait, evaluations made."""
+
+    names: tuple[str, ...]
+    best_x: np.ndarray
+    best: Evaluation
+    best_params: GaitParams
+    evaluations: int
+
+
+class ResultsFile:
+    """JSON lines ``{"x": [...], "objective": ..., ...}``; a cache keyed by the rounded point."""
+
+    def __init__(self, path: Path | None, names: Sequence[str]) -> None:
+        self.path, self.names = path, tuple(names)
+        self.cache: dict[tuple[float, ...], Evaluation] = {}
+        if path is not None and path.exists():
+            for line in path.read_text().splitlines():
+                rec = json.loads(line)
+                if tuple(rec["names"]) == self.names:
+                    self.cache[self.key(rec["x"])] = Evaluation(
+                        rec["objective"],
+                        rec["delta_w_right"],
+                        rec["delta_w_left"],
+                        rec["fell"],
+                        rec.get("note", ""),
+                    )
+
+    @staticmethod
+    def key(x: Sequence[float]) -> tuple[float, ...]:
+        return tuple(round(float(v), 9) for v in x)
+
+    def add(self, x: Sequence[float], e: Evaluation) -> None:
+        self.cache[self.key(x)] = e
+        if self.path is not None:
+            with self.path.open("a") as fh:
+                fh.write(
+                    json.dumps(
+                        {
+                            "names": self.names,
+                            "x": [float(v) for v in x],
+                            "objective": e.objective,
+                            "delta_w_right": e.delta_w_right,
+                            "delta_w_left": e.delta_w_left,
+                            "fell": e.fell,
+                            "note": e.note,
+                        }
+                    )
+                    + "\n"
+                )
+
+
+def gait_at(base: GaitParams, names: Sequence[str], x: Sequence[float] | np.ndarray) -> GaitParams:
+    """The base gait with the chosen variables set to x (thesis units)."""
+    p = base
+    for name, v in zip(names, x, strict=True):
+        p = with_variable(p, name, float(v))
+    return p
+
+
+def search(
+    base: GaitParams,
+    names: Sequence[str],
+    bounds: Sequence[tuple[float, float]],
+    budget: int,
+    threads: int = 2,
+    results: Path | None = None,
+    seed: int = 0,
+    progress: Callable[[str], None] | None = None,
+) -> SearchResult:
+    """Differential evolution over ``names`` within ``bounds`` using at most ``budget``
+    simulated walks (populations of 5 x dims, each simulated as one batch)."""
+    for n in names:
+        if n not in CANDIDATES:
+            raise ParameterError("params", n, f"valid parameters: {', '.join(CANDIDATES)}")
+    if budget < 4:
+        raise ParameterError("budget", budget, "must be at least 4 simulated walks")
+    store = ResultsFile(results, names)
+    log = progress or (lambda msg: print(msg, file=sys.stderr))
+    count = [0]
+
+    def batch(X: np.ndarray) -> np.ndarray:
+        X = np.atleast_2d(X.T)  # (S, dims)
+        todo = [k for k, x in enumerate(X) if store.key(x) not in store.cache]
+        evals = evaluate([gait_at(base, names, X[k]) for k in todo], threads) if todo else []
+        for k, e in zip(todo, evals, strict=True):
+            store.add(X[k], e)
+        count[0] += len(todo)
+        f = np.array([store.cache[store.key(x)].objective for x in X])
+        log(f"[{count[0]:4d}/{budget}] simulated; best in this batch {f.min():.2f} mm")
+        return f
+
+    popsize = 5
+    dims = len(names)
+    maxiter = max(1, budget // (popsize * dims) - 1)
+    differential_evolution(
+        batch,
+        list(bounds),
+        popsize=popsize,
+        maxiter=maxiter,
+        seed=seed,
+        vectorized=True,
+        polish=False,
+        updating="deferred",
+        tol=0.0,
+    )
+    best_key = min(store.cache, key=lambda k: store.cache[k].objective)
+    best_x = np.array(best_key)
+    return SearchResult(
+        tuple(names), best_x, store.cache[best_key], gait_at(base, names, best_x), count[0]
+    )

@@ -1,0 +1,37 @@
+"""Simulated optimisation: the thesis's method, resumable search, sensitivity, CLI."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from naogait.cli.main import main
+from naogait.gait.presets import load_gait
+from naogait.optimize.search import search
+
+
+def test_search_resumes_from_its_results_file(tmp_path: Path) -> None:
+    base = load_gait("double-support")[0].replace(ns=5)
+    f = tmp_path / "r.jsonl"
+    first = search(base, ("dz_f",), [(18.0, 26.0)], budget=8, results=f, progress=lambda _: None)
+    lines = f.read_text().splitlines()
+    assert first.evaluations == len(lines) > 0
+    again = search(base, ("dz_f",), [(18.0, 26.0)], budget=8, results=f, progress=lambda _: None)
+    assert again.evaluations == 0  # every point read back, none simulated
+    assert again.best.objective == first.best.objective
+
+
+def test_optimize_and_sensitivity_cli(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    assert main(["optimize", "--out", str(tmp_path), "--json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert len(info["objectives_mm"]) == 7 and len(info["b"]) == 3
+    assert (tmp_path / "best.toml").exists()
+    assert main(["gait", str(tmp_path / "best.toml"), "--json"]) == 0
+    capsys.readouterr()
+    assert main(["sensitivity", "--no-pairs", "--json"]) == 0
+    ranking = json.loads(capsys.readouterr().out)["ranking"]
+    assert {r[0] for r in ranking} == {"dy_p", "dz_p", "dy_f", "dz_f", "dlambda_p"}
+    assert main(["optimize", "--params", "dy_p", "--out", str(tmp_path)]) == 2
+    assert "two --params" in capsys.readouterr().err
