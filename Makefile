@@ -31,6 +31,7 @@ typecheck: install
 
 pytest: install
 	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -m slow
 
 test: lint typecheck pytest
 

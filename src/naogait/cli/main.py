@@ -13,6 +13,7 @@ from naogait import __version__
 from naogait.cli import (
     compare_cmd,
     demo_cmd,
+    export_cmd,
     fk_cmd,
     gait_cmd,
     identify_cmd,
@@ -38,6 +39,7 @@ def build_parser() -> Parser:
     for module in (
         compare_cmd,
         demo_cmd,
+        export_cmd,
         model_cmd,
         fk_cmd,
         gait_cmd,

@@ -8,6 +8,7 @@ C0 is the centroid of naogait's sole rectangle (docs/stability.md). Smaller is m
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -68,11 +69,26 @@ def step_indices(
         schedule: the gait's steps (single support of step k: [t_lift_k, t_end_k)).
         valid: (N,) samples to use (e.g. before a fall); default all.
     """
+    return indices_for_swings(
+        t, zmp, T_world_sole, schedule.swing, schedule.t_lift, schedule.t_end, valid
+    )
+
+
+def indices_for_swings(
+    t: np.ndarray,
+    zmp: np.ndarray,
+    T_world_sole: dict[str, np.ndarray],
+    swing: Sequence[str],
+    t_lift: np.ndarray,
+    t_end: np.ndarray,
+    valid: np.ndarray | None = None,
+) -> StabilityReport:
+    """:func:`step_indices` for steps given as swing sides and [lift-off, landing) times."""
     valid = np.ones(len(t), bool) if valid is None else np.asarray(valid, bool)
     steps = []
-    for k, swing in enumerate(schedule.swing):
-        support = "right" if swing == "left" else "left"
-        m = (t >= schedule.t_lift[k]) & (t < schedule.t_end[k]) & valid
+    for k, sw in enumerate(swing):
+        support = "right" if sw == "left" else "left"
+        m = (t >= t_lift[k]) & (t < t_end[k]) & valid
         if m.sum() < 2:
             continue
         corners = sole_corners(T_world_sole[support][m], support)  # type: ignore[arg-type]

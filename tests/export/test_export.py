@@ -1,0 +1,139 @@
+"""Export to NAOqi: files, safety, round trip through walk.json, scripts, fuzz."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from naogait.cli.main import main
+from naogait.errors import NaogaitError
+from naogait.export import safety
+from naogait.export.naoqi import read_walk_json, recorder_script, walk_json
+from naogait.gait import feasibility
+from naogait.gait.params import GaitParams, Staged
+from naogait.gait.presets import load_gait
+from naogait.gait.trajectory import generate
+from naogait.kinematics.joints import JointTrajectory, gait_joints
+from naogait.model import constants as c
+from naogait.sim.playback import simulate
+
+NAOQI_APIS = ("wakeUp", "goToPosture", "angleInterpolation", "rest", "getListData")
+
+
+def test_walk_json_layout_and_round_trip_simulation(tmp_path: Path) -> None:
+    jt = gait_joints(generate(load_gait("oscillating")[0]))
+    data = walk_json(jt)
+    assert data["names"] == list(c.JOINT_NAMES)
+    times = np.array(data["timeLists"][0])
+    assert times[0] > 0 and np.all(np.diff(times) > 0)
+    hyp = data["names"].index("LHipYawPitch"), data["names"].index("RHipYawPitch")
+    assert data["angleLists"][hyp[0]] == data["angleLists"][hyp[1]]
+    f = tmp_path / "walk.json"
+    f.write_text(json.dumps(data))
+    t, q = read_walk_json(f)
+    assert np.array_equal(t, jt.t - jt.t[0]) and np.array_equal(q, jt.q)
+    back = JointTrajectory(t, q, jt.qd, jt.qdd, jt.support_left, jt.ik, ())
+    a, b = simulate(jt), simulate(back)
+    assert np.array_equal(a.zmp_contact, b.zmp_contact) and a.fell == b.fell
+
+
+@pytest.mark.parametrize("sdk", ["naoqi", "qi"])
+def test_scripts_are_python2_and_python3_and_call_real_apis(sdk: str) -> None:
+    from lib2to3 import pygram, pytree
+    from lib2to3.pgen2 import driver
+
+    text = recorder_script(sdk, "127.0.0.1", 9559, 50.0, 4.0)
+    compile(text, "play.py", "exec")  # Python 3
+    driver.Driver(pygram.python_grammar_no_print_statement, convert=pytree.convert).parse_string(
+        text
+    )  # Python 2.7 grammar
+    for api in NAOQI_APIS:
+        assert f".{api}(" in text
+    assert ("ALProxy" in text) == (sdk == "naoqi") and ("qi.Session" in text) == (sdk == "qi")
+    assert "Device/SubDeviceList/LFoot/FSR/FrontLeft/Sensor/Value" in text
+    assert "Device/SubDeviceList/RKneePitch/ElectricCurrent/Sensor/Value" in text
+
+
+def test_export_cli_and_refusals(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    assert main(["export", "aldebaran", "--naoqi", str(tmp_path / "a"), "--csv"]) == 0
+    assert {p.name for p in (tmp_path / "a").iterdir()} == {
+        "walk.json",
+        "play_walk_naoqi.py",
+        "joints.csv",
+    }
+    capsys.readouterr()
+    assert main(["export", "elementary", "--naoqi", str(tmp_path / "e")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "falls in simulation at t =" in err
+    assert not (tmp_path / "e").exists()
+    assert main(["export", "elementary", "--naoqi", str(tmp_path / "f"), "--force"]) == 0
+    assert "falls in simulation" in capsys.readouterr().out
+
+
+def test_safety_names_joint_time_value_limit() -> None:
+    jt = gait_joints(generate(load_gait("aldebaran")[0]))
+    q = jt.q.copy()
+    q[300, c.JOINT_INDEX["RKneePitch"]] = 2.2
+    bad = JointTrajectory(jt.t, q, jt.qd, jt.qdd, jt.support_left, jt.ik, ())
+    v = safety.check(bad, 4.0)
+    assert any(
+        x.joint == "RKneePitch" and x.time == pytest.approx(jt.t[300]) and x.value == 2.2 for x in v
+    )
+    assert safety.check(jt, 0.1)[0].kind.startswith("first posture too far")
+
+
+def _random_params(rng: np.random.Generator) -> GaitParams:
+    T = rng.uniform(0.15, 0.8)
+    return GaitParams(
+        ns=int(rng.integers(2, 5)),
+        T1=T,
+        T2=T,
+        T3=T,
+        Td=rng.uniform(0, 0.6) * (T - 0.05),
+        z_pini=rng.uniform(0.2, 0.3),
+        dx_p=rng.uniform(0, 0.08),
+        dy_p=Staged(*rng.uniform(0, 0.05, 3)),
+        dz_p=Staged(*rng.uniform(-0.01, 0.01, 3)),
+        dlambda_p=Staged(*rng.uniform(-0.15, 0.15, 3)),
+        y_fini=rng.uniform(0.045, 0.08),
+        dy_f=Staged(*rng.uniform(0, 0.02, 3)),
+        dz_f=Staged(*rng.uniform(0.005, 0.05, 3)),
+        dmu_f=Staged(*rng.uniform(-0.2, 0.2, 3)),
+        mu_pini=rng.uniform(-0.3, 0.3),
+    )
+
+
+def _fuzz(n: int, seed: int) -> tuple[int, int]:
+    rng = np.random.default_rng(seed)
+    exported = refused = 0
+    for _ in range(n):
+        try:
+            traj = generate(_random_params(rng), 50.0)
+            feasibility.check(traj)
+            jt = gait_joints(traj)
+        except NaogaitError:
+            refused += 1
+            continue
+        if safety.check(jt, 4.0):
+            refused += 1
+            continue
+        exported += 1
+        m = safety.LIMIT_MARGIN
+        assert np.all(jt.q >= c.LOWER + m) and np.all(jt.q <= c.UPPER - m)
+        assert np.all(np.abs(jt.qd) <= c.MAX_VELOCITY)
+        assert np.array_equal(jt.q[:, 7], jt.q[:, 13])
+    return exported, refused
+
+
+def test_fuzz_export_300() -> None:
+    exported, refused = _fuzz(300, 1)
+    assert exported > 0 and refused > 0
+
+
+@pytest.mark.slow
+def test_fuzz_export_10000() -> None:
+    exported, refused = _fuzz(10_000, 2)
+    assert exported + refused == 10_000 and exported > 100
