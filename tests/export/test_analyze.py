@@ -43,12 +43,22 @@ def test_analyze_reproduces_the_simulated_indices(
         + "\n"
     )
     assert main(["analyze", str(f), "--json", "--plot", str(tmp_path / "a.png")]) == 0
-    info = json.loads(capsys.readouterr().out)
+    found = json.loads(capsys.readouterr().out)
     sim = sim_stability(r, traj, "fsr")
     for side in ("right", "left"):
-        assert info["delta_w_mm"][side] == pytest.approx(sim.delta_w[side] * 1e3, rel=0.15)
-    assert traj.params.ns - 1 <= info["steps"] <= traj.params.ns  # a half step may be missed
-    assert info["charge_total_a_s"] > 0 and np.isfinite(info["charge_total_a_s"])
+        assert found["delta_w_mm"][side] == pytest.approx(sim.delta_w[side] * 1e3, rel=0.15)
+    assert traj.params.ns - 1 <= found["steps"] <= traj.params.ns  # a half step may be missed
+    assert found["charge_total_a_s"] > 0 and np.isfinite(found["charge_total_a_s"])
+    # with the played gait's steps, the indices are the simulation's (measured 0.3 %: the
+    # recording assumes flat support soles, the simulated ones tilt a little)
+    toml = tmp_path / "g.toml"
+    assert main(["gait", "aldebaran", "--toml", str(toml)]) == 0
+    toml.write_text(toml.read_text().replace("ns = 27", "ns = 9"))
+    capsys.readouterr()
+    assert main(["analyze", str(f), "--gait", str(toml), "--json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    for side in ("right", "left"):
+        assert info["delta_w_mm"][side] == pytest.approx(sim.delta_w[side] * 1e3, rel=0.01)
 
 
 def test_analyze_rejects_incomplete_recordings(

@@ -48,7 +48,10 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.set_defaults(run=run_export)
     a = sub.add_parser("analyze", help="analyse a real-robot recording (FSR ZMP, indices)")
     a.add_argument("recording", help="CSV recorded by the exported script")
-    a.add_argument("--gait", help="overlay the simulated walk of this gait")
+    a.add_argument(
+        "--gait",
+        help="the gait that was played: its steps are used and its simulated walk is overlaid",
+    )
     a.add_argument("--plot", metavar="PNG", help="write the figure")
     a.add_argument("--json", action="store_true", help="print JSON")
     a.set_defaults(run=run_analyze)
@@ -90,7 +93,13 @@ def run_export(args: argparse.Namespace) -> int:
 
 
 def run_analyze(args: argparse.Namespace) -> int:
-    res = analyze(*read_recording(args.recording))
+    schedule = None
+    if args.gait:
+        from naogait.gait.presets import load_gait
+        from naogait.gait.schedule import build_schedule
+
+        schedule = build_schedule(load_gait(args.gait)[0])
+    res = analyze(*read_recording(args.recording), schedule=schedule)
     info = {
         "samples": len(res.t),
         "steps": len(res.swings),

@@ -16,6 +16,7 @@ import numpy as np
 from naogait.errors import ParameterError
 from naogait.export.naoqi import CURRENT_KEYS, FSR_KEYS, LEG_JOINTS, POSITION_KEYS
 from naogait.gait.identify import LIFT_THRESHOLD, ObservedPoses, _swings, poses_from_joints
+from naogait.gait.schedule import Schedule
 from naogait.gait.trajectory import rotation
 from naogait.model import constants as c
 from naogait.stability.indices import StabilityReport, indices_for_swings
@@ -99,11 +100,21 @@ def analyze(
     q: np.ndarray,
     current: np.ndarray,
     lift_threshold: float = LIFT_THRESHOLD,
+    schedule: Schedule | None = None,
 ) -> Analysis:
+    """Analyse a recording; with the ``schedule`` of the gait that was played (the recording
+    starts with the walk), the steps are the planned ones, otherwise they are found in the
+    recorded joint angles."""
     obs = poses_from_joints(t, q, lift_threshold)
     soles = _sole_poses(obs)
     zmp = fsr_zmp(fsr, soles)
-    swings = tuple(_swings(obs, lift_threshold))
+    if schedule is not None:
+        swings = tuple(
+            (sw, float(a), float(b))
+            for sw, a, b in zip(schedule.swing, schedule.t_lift, schedule.t_end, strict=True)
+        )
+    else:
+        swings = tuple(_swings(obs, lift_threshold))
     if not swings:
         raise ParameterError("recording", "joints", "contains no step (no foot leaves the floor)")
     # a step's single support is its swing; the support foot is the other one
