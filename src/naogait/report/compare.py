@@ -13,7 +13,6 @@ from naogait.gait import feasibility
 from naogait.gait.presets import load_gait
 from naogait.gait.trajectory import GaitTrajectory, generate
 from naogait.kinematics.joints import JointTrajectory, gait_joints
-
 from naogait.report.figures import new_figure, png_bytes
 from naogait.sim.playback import simulate_batch
 from naogait.sim.result import SimResult
@@ -55,8 +54,19 @@ def run_gaits(specs: list[str], threads: int = 2) -> list[GaitRun]:
     out = []
     for (name, desc, traj, jt), r in zip(prepared, sims, strict=True):
         d = gait_dynamics(traj, jt)
-        out.append(GaitRun(name, desc, traj, jt, d, r, model_stability(d, traj),
-                           sim_stability(r, traj, "contact"), sim_stability(r, traj, "fsr")))
+        out.append(
+            GaitRun(
+                name,
+                desc,
+                traj,
+                jt,
+                d,
+                r,
+                model_stability(d, traj),
+                sim_stability(r, traj, "contact"),
+                sim_stability(r, traj, "fsr"),
+            )
+        )
     return out
 
 
@@ -65,35 +75,39 @@ def table(runs: list[GaitRun]) -> list[dict[str, object]]:
     rows = []
     for g in runs:
         r = g.sim
-        rows.append({
-            "gait": g.name,
-            "W1_dy_p_mm": g.traj.params.dy_p.cruise * 1e3,
-            "W2_dz_f_mm": g.traj.params.dz_f.cruise * 1e3,
-            "delta_w_model_R_mm": g.model.delta_w["right"] * 1e3,
-            "delta_w_model_L_mm": g.model.delta_w["left"] * 1e3,
-            "delta_w_sim_R_mm": g.contact.delta_w["right"] * 1e3,
-            "delta_w_sim_L_mm": g.contact.delta_w["left"] * 1e3,
-            "delta_w_fsr_R_mm": g.fsr.delta_w["right"] * 1e3,
-            "delta_w_fsr_L_mm": g.fsr.delta_w["left"] * 1e3,
-            "delta_k_sim_mm": [round(s.delta_k * 1e3, 2) for s in g.contact.steps],
-            "zmp_margin_model_min_mm": float(g.dynamics.margin.min() * 1e3),
-            "fell": r.fell,
-            "fall_time_s": r.t_fall if r.fell else None,
-            "distance_m": r.distance,
-            "speed_m_s": r.speed,
-            "lateral_deviation_mm": r.lateral_deviation * 1e3,
-            "heading_error_deg": float(np.degrees(r.heading_error)),
-            "energy_j": r.energy.total_energy,
-            "charge_a_s": r.energy.total_charge,
-            "thesis_F_eR_F_eL_mm": THESIS_TABLE_7_3.get(g.name),
-        })
+        rows.append(
+            {
+                "gait": g.name,
+                "W1_dy_p_mm": g.traj.params.dy_p.cruise * 1e3,
+                "W2_dz_f_mm": g.traj.params.dz_f.cruise * 1e3,
+                "delta_w_model_R_mm": g.model.delta_w["right"] * 1e3,
+                "delta_w_model_L_mm": g.model.delta_w["left"] * 1e3,
+                "delta_w_sim_R_mm": g.contact.delta_w["right"] * 1e3,
+                "delta_w_sim_L_mm": g.contact.delta_w["left"] * 1e3,
+                "delta_w_fsr_R_mm": g.fsr.delta_w["right"] * 1e3,
+                "delta_w_fsr_L_mm": g.fsr.delta_w["left"] * 1e3,
+                "delta_k_sim_mm": [round(s.delta_k * 1e3, 2) for s in g.contact.steps],
+                "zmp_margin_model_min_mm": float(g.dynamics.margin.min() * 1e3),
+                "fell": r.fell,
+                "fall_time_s": r.t_fall if r.fell else None,
+                "distance_m": r.distance,
+                "speed_m_s": r.speed,
+                "lateral_deviation_mm": r.lateral_deviation * 1e3,
+                "heading_error_deg": float(np.degrees(r.heading_error)),
+                "energy_j": r.energy.total_energy,
+                "charge_a_s": r.energy.total_charge,
+                "thesis_F_eR_F_eL_mm": THESIS_TABLE_7_3.get(g.name),
+            }
+        )
     return rows
 
 
 def ordering(rows: list[dict[str, object]], key: str) -> list[str]:
     """Gait names from the least to the most stable by the mean of the R/L index ``key``."""
+
     def score(r: dict[str, object]) -> float:
         return float(r[f"{key}_R_mm"]) + float(r[f"{key}_L_mm"])  # type: ignore[arg-type]
+
     return [str(r["gait"]) for r in sorted(rows, key=score, reverse=True)]
 
 
@@ -111,9 +125,12 @@ def figures(runs: list[GaitRun]) -> list[tuple[str, str]]:
     fig = new_figure(13.0, 3.6 * len(runs))
     for k, g in enumerate(runs):
         ax = fig.add_subplot(len(runs), 1, k + 1)
-        zmp_path_axes(ax, g.traj.footprints, {"model ZMP": g.dynamics.zmp,
-                                              "simulated ZMP (contacts)": g.sim.zmp_contact},
-                      f"{g.name}: ZMP paths")
+        zmp_path_axes(
+            ax,
+            g.traj.footprints,
+            {"model ZMP": g.dynamics.zmp, "simulated ZMP (contacts)": g.sim.zmp_contact},
+            f"{g.name}: ZMP paths",
+        )
     out.append(("ZMP paths over the footprints (Figs. 7.3-7.5)", _img(fig)))
     fig = new_figure(13.0, 4.0)
     for k, side in enumerate(("right", "left")):
@@ -121,8 +138,13 @@ def figures(runs: list[GaitRun]) -> list[tuple[str, str]]:
         for g in runs:
             for rep, ls, lab in ((g.model, "-", "model"), (g.contact, ":", "sim")):
                 st = [s for s in rep.steps if s.support == side]
-                ax.plot([s.step for s in st], [s.delta_k * 1e3 for s in st], ls, marker=".",
-                        label=f"{g.name} ({lab})")
+                ax.plot(
+                    [s.step for s in st],
+                    [s.delta_k * 1e3 for s in st],
+                    ls,
+                    marker=".",
+                    label=f"{g.name} ({lab})",
+                )
         ax.set_title(f"δk* per step, {side} foot (Figs. 7.6/7.7)", fontsize=9)
         ax.set_xlabel("step")
         ax.set_ylabel("mm")
@@ -131,10 +153,21 @@ def figures(runs: list[GaitRun]) -> list[tuple[str, str]]:
     ax = fig.add_subplot(1, 3, 3)
     x = np.arange(len(runs))
     for j, (side, off) in enumerate((("right", -0.2), ("left", 0.2))):
-        ax.bar(x + off - 0.1, [g.model.delta_w[side] * 1e3 for g in runs], 0.2,
-               label=f"model {side}", color=f"C{j}")
-        ax.bar(x + off + 0.1, [g.contact.delta_w[side] * 1e3 for g in runs], 0.2,
-               label=f"sim {side}", color=f"C{j}", alpha=0.5)
+        ax.bar(
+            x + off - 0.1,
+            [g.model.delta_w[side] * 1e3 for g in runs],
+            0.2,
+            label=f"model {side}",
+            color=f"C{j}",
+        )
+        ax.bar(
+            x + off + 0.1,
+            [g.contact.delta_w[side] * 1e3 for g in runs],
+            0.2,
+            label=f"sim {side}",
+            color=f"C{j}",
+            alpha=0.5,
+        )
     ax.set_xticks(x, [g.name for g in runs], fontsize=8)
     ax.set_title("δw* (Fig. 7.8)", fontsize=9)
     ax.set_ylabel("mm")
@@ -145,12 +178,17 @@ def figures(runs: list[GaitRun]) -> list[tuple[str, str]]:
     for k, side in enumerate(("L", "R")):
         ax = fig.add_subplot(2, 2, k + 1)
         for g in runs:
-            legs = [j for j, n in enumerate(motors) if n.startswith(side) and
-                    any(p in n for p in ("Hip", "Knee", "Ankle"))]
+            legs = [
+                j
+                for j, n in enumerate(motors)
+                if n.startswith(side) and any(p in n for p in ("Hip", "Knee", "Ankle"))
+            ]
             cur = g.sim.energy.current[:, legs].sum(axis=1)
             ax.plot(g.sim.t[: len(cur)], cur, lw=0.8, label=g.name)
-        ax.set_title(f"{'left' if side == 'L' else 'right'} leg estimated current "
-                     "(Figs. 7.12/7.13)", fontsize=9)
+        ax.set_title(
+            f"{'left' if side == 'L' else 'right'} leg estimated current (Figs. 7.12/7.13)",
+            fontsize=9,
+        )
         ax.set_xlabel("t [s]")
         ax.set_ylabel("A")
         ax.legend(fontsize=7)
@@ -158,8 +196,12 @@ def figures(runs: list[GaitRun]) -> list[tuple[str, str]]:
     ax = fig.add_subplot(2, 2, 3)
     legs = [j for j, n in enumerate(motors) if any(p in n for p in ("Hip", "Knee", "Ankle"))]
     for k, g in enumerate(runs):
-        ax.bar(np.arange(len(legs)) + 0.8 * k / len(runs), g.sim.energy.charge[legs],
-               0.8 / len(runs), label=g.name)
+        ax.bar(
+            np.arange(len(legs)) + 0.8 * k / len(runs),
+            g.sim.energy.charge[legs],
+            0.8 / len(runs),
+            label=g.name,
+        )
     ax.set_xticks(np.arange(len(legs)), [motors[j] for j in legs], rotation=90, fontsize=6)
     ax.set_title("charge per leg joint (Fig. 7.14)", fontsize=9)
     ax.set_ylabel("A s")
@@ -181,32 +223,55 @@ def explanation(rows: list[dict[str, object]]) -> str:
     """The measured orderings and what they mean, compared with the thesis."""
     thesis = ["aldebaran", "double-support", "optimized"]
     model_order, sim_order = ordering(rows, "delta_w_model"), ordering(rows, "delta_w_sim")
-    parts = [f"Measured ordering, least to most stable, by the model ZMP: "
-             f"{' > '.join(model_order)}; by the simulated contact ZMP: {' > '.join(sim_order)}."]
+    parts = [
+        f"Measured ordering, least to most stable, by the model ZMP: "
+        f"{' > '.join(model_order)}; by the simulated contact ZMP: {' > '.join(sim_order)}."
+    ]
     names = {str(r["gait"]) for r in rows}
     if set(thesis) <= names:
-        parts.append("The thesis finds aldebaran > double-support > optimized (Table 7.3). "
-                     + ("The model-ZMP indices agree with it. " if [n for n in model_order
-                                                                     if n in thesis] == thesis
-                        else "The model-ZMP indices do not reproduce it. ")
-                     + ("The simulated indices agree with it." if [n for n in sim_order
-                                                                   if n in thesis] == thesis
-                        else "The simulated indices do not: in MuJoCo the rigid box soles carry "
-                        "their load on four corner contacts, and under stiff position servos "
-                        "each support foot rocks from edge to edge, so the simulated centre of "
-                        "pressure sits near the sole edges (indices of 100+ mm, against the "
-                        "thesis's 30-45 mm from Webots); the simulated indices then measure this "
-                        "rocking more than the gait's balance. Neither the gaits nor the physics "
-                        "were tuned to change this (docs/simulation.md)."))
+        parts.append(
+            "The thesis finds aldebaran > double-support > optimized (Table 7.3). "
+            + (
+                "The model-ZMP indices agree with it. "
+                if [n for n in model_order if n in thesis] == thesis
+                else "The model-ZMP indices do not reproduce it. "
+            )
+            + (
+                "The simulated indices agree with it."
+                if [n for n in sim_order if n in thesis] == thesis
+                else "The simulated indices do not: in MuJoCo the rigid box soles carry "
+                "their load on four corner contacts, and under stiff position servos "
+                "each support foot rocks from edge to edge, so the simulated centre of "
+                "pressure sits near the sole edges (indices of 100+ mm, against the "
+                "thesis's 30-45 mm from Webots); the simulated indices then measure this "
+                "rocking more than the gait's balance. Neither the gaits nor the physics "
+                "were tuned to change this (docs/simulation.md)."
+            )
+        )
     return " ".join(parts)
 
 
 def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
     """A self-contained HTML page (figures embedded)."""
-    cols = ["gait", "W1_dy_p_mm", "W2_dz_f_mm", "delta_w_model_R_mm", "delta_w_model_L_mm",
-            "delta_w_sim_R_mm", "delta_w_sim_L_mm", "delta_w_fsr_R_mm", "delta_w_fsr_L_mm",
-            "fell", "distance_m", "speed_m_s", "lateral_deviation_mm", "heading_error_deg",
-            "energy_j", "charge_a_s", "thesis_F_eR_F_eL_mm"]
+    cols = [
+        "gait",
+        "W1_dy_p_mm",
+        "W2_dz_f_mm",
+        "delta_w_model_R_mm",
+        "delta_w_model_L_mm",
+        "delta_w_sim_R_mm",
+        "delta_w_sim_L_mm",
+        "delta_w_fsr_R_mm",
+        "delta_w_fsr_L_mm",
+        "fell",
+        "distance_m",
+        "speed_m_s",
+        "lateral_deviation_mm",
+        "heading_error_deg",
+        "energy_j",
+        "charge_a_s",
+        "thesis_F_eR_F_eL_mm",
+    ]
 
     def fmt(v: object) -> str:
         if isinstance(v, float):
@@ -216,12 +281,15 @@ def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
         return html.escape(str(v))
 
     head = "".join(f"<th>{html.escape(c_)}</th>" for c_ in cols)
-    body = "".join("<tr>" + "".join(f"<td>{fmt(r[c_])}</td>" for c_ in cols) + "</tr>"
-                   for r in rows)
+    body = "".join(
+        "<tr>" + "".join(f"<td>{fmt(r[c_])}</td>" for c_ in cols) + "</tr>" for r in rows
+    )
     figs = "".join(f"<h3>{html.escape(cap)}</h3>{img}" for cap, img in figures(runs))
     params = "".join(
         f"<h3>{html.escape(g.name)}</h3><p>{html.escape(g.description)}</p><pre>"
-        f"{html.escape(_params_text(g))}</pre>" for g in runs)
+        f"{html.escape(_params_text(g))}</pre>"
+        for g in runs
+    )
     return f"""<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>naogait: gait comparison</title>
 <style>body{{font-family:sans-serif;max-width:1400px;margin:auto}}table{{border-collapse:collapse}}
@@ -243,6 +311,3 @@ def _params_text(g: GaitRun) -> str:
     from naogait.gait.io import dump_gait
 
     return dump_gait(g.traj.params, g.name)
-
-
-

@@ -8,10 +8,10 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
+import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
 
-from naogait.files import write_atomic_bytes  # noqa: E402
+from naogait.files import write_atomic_bytes
 
 
 def new_figure(width: float = 12.0, height: float = 8.0) -> Figure:

@@ -14,8 +14,12 @@ from naogait.report.figures import new_figure
 def joints_figure(jt: JointTrajectory, title: str = "") -> Figure:
     """Leg joints (both legs), arm joints, and the IK residual over time."""
     fig = new_figure(15.0, 13.0)
-    groups = [list(c.LEG_JOINTS["left"]), list(c.LEG_JOINTS["right"]),
-              list(c.ARM_JOINTS["left"]), list(c.ARM_JOINTS["right"])]
+    groups = [
+        list(c.LEG_JOINTS["left"]),
+        list(c.LEG_JOINTS["right"]),
+        list(c.ARM_JOINTS["left"]),
+        list(c.ARM_JOINTS["right"]),
+    ]
     grid = fig.add_gridspec(8, 4)
     for col, names in enumerate(groups):
         for row, name in enumerate(names):
@@ -30,8 +34,16 @@ def joints_figure(jt: JointTrajectory, title: str = "") -> Figure:
             pad = max(5.0, 0.2 * float(np.ptp(span)))
             lo, hi = float(span.min()) - pad, float(span.max()) + pad
             # show a limit when it is near the motion (within 30 deg), as Figs. 6.5-6.8 do
-            lo = min(lo, np.degrees(c.LOWER[j]) - 2) if span.min() - np.degrees(c.LOWER[j]) < 30 else lo
-            hi = max(hi, np.degrees(c.UPPER[j]) + 2) if np.degrees(c.UPPER[j]) - span.max() < 30 else hi
+            lo = (
+                min(lo, np.degrees(c.LOWER[j]) - 2)
+                if span.min() - np.degrees(c.LOWER[j]) < 30
+                else lo
+            )
+            hi = (
+                max(hi, np.degrees(c.UPPER[j]) + 2)
+                if np.degrees(c.UPPER[j]) - span.max() < 30
+                else hi
+            )
             ax.set_ylim(lo, hi)
             ax.grid(alpha=0.3)
             if row == len(names) - 1:

@@ -12,8 +12,9 @@ from naogait.report.zmp_figures import zmp_path_axes
 from naogait.sim.result import SimResult
 
 
-def sim_figure(r: SimResult, footprints: tuple[Footprint, ...], title: str,
-               model_zmp: np.ndarray | None = None) -> Figure:
+def sim_figure(
+    r: SimResult, footprints: tuple[Footprint, ...], title: str, model_zmp: np.ndarray | None = None
+) -> Figure:
     fig = new_figure(13.0, 12.0)
     grid = fig.add_gridspec(4, 2)
     names = c.FSR_NAMES["left"] + c.FSR_NAMES["right"]

@@ -33,18 +33,17 @@ def body_points(
     return pts, edges
 
 
-def draw_sticks(ax_side: Axes, ax_front: Axes, traj: GaitTrajectory, jt: JointTrajectory,
-                count: int = 12) -> None:
+def draw_sticks(
+    ax_side: Axes, ax_front: Axes, traj: GaitTrajectory, jt: JointTrajectory, count: int = 12
+) -> None:
     """Sagittal (x-z) and frontal (y-z) stick figures at ``count`` instants."""
     idx = np.linspace(0, len(jt.t) - 1, count).astype(int)
     pts, edges = body_points(traj, jt, idx)
     colours = np.linspace(0.2, 0.9, len(idx))
     for k, p in enumerate(pts):
         for a, b in edges:
-            ax_side.plot(p[[a, b], 0] * 1e3, p[[a, b], 2] * 1e3, color=str(1 - colours[k]),
-                         lw=1.0)
-            ax_front.plot(p[[a, b], 1] * 1e3, p[[a, b], 2] * 1e3, color=str(1 - colours[k]),
-                          lw=1.0)
+            ax_side.plot(p[[a, b], 0] * 1e3, p[[a, b], 2] * 1e3, color=str(1 - colours[k]), lw=1.0)
+            ax_front.plot(p[[a, b], 1] * 1e3, p[[a, b], 2] * 1e3, color=str(1 - colours[k]), lw=1.0)
     for ax, lab in ((ax_side, "x [mm]"), (ax_front, "y [mm]")):
         ax.set_aspect("equal", adjustable="datalim")
         ax.set_xlabel(lab)

@@ -23,8 +23,9 @@ def draw_footprints(ax: Axes, footprints: tuple[Footprint, ...]) -> None:
         ax.add_patch(Polygon(corners, closed=True, fill=False, ec=colour, lw=0.8, alpha=0.7))
 
 
-def zmp_path_axes(ax: Axes, footprints: tuple[Footprint, ...], paths: dict[str, np.ndarray],
-                  title: str) -> None:
+def zmp_path_axes(
+    ax: Axes, footprints: tuple[Footprint, ...], paths: dict[str, np.ndarray], title: str
+) -> None:
     """ZMP paths [m] (N, 2) over the footprints on ``ax``."""
     draw_footprints(ax, footprints)
     for k, (label, p) in enumerate(paths.items()):
@@ -37,17 +38,34 @@ def zmp_path_axes(ax: Axes, footprints: tuple[Footprint, ...], paths: dict[str, 
     ax.legend(fontsize=7)
 
 
-def zmp_figure(t: np.ndarray, zmp: np.ndarray, com: np.ndarray, tau: np.ndarray,
-               margin: np.ndarray, footprints: tuple[Footprint, ...], title: str) -> Figure:
+def zmp_figure(
+    t: np.ndarray,
+    zmp: np.ndarray,
+    com: np.ndarray,
+    tau: np.ndarray,
+    margin: np.ndarray,
+    footprints: tuple[Footprint, ...],
+    title: str,
+) -> Figure:
     fig = new_figure(13.0, 10.0)
     grid = fig.add_gridspec(3, 2)
-    zmp_path_axes(fig.add_subplot(grid[0, :]), footprints,
-                  {"model ZMP": zmp, "COM (ground projection)": com[:, :2]}, "ZMP path")
+    zmp_path_axes(
+        fig.add_subplot(grid[0, :]),
+        footprints,
+        {"model ZMP": zmp, "COM (ground projection)": com[:, :2]},
+        "ZMP path",
+    )
     ax = fig.add_subplot(grid[1, 0])
     for side, col in (("left", 0), ("right", 1)):
         for k, name in enumerate(c.LEG_JOINTS[side]):
-            ax.plot(t, tau[:, c.JOINT_INDEX[name]], f"C{k}", ls="-" if col == 0 else "--",
-                    lw=0.9, label=name)
+            ax.plot(
+                t,
+                tau[:, c.JOINT_INDEX[name]],
+                f"C{k}",
+                ls="-" if col == 0 else "--",
+                lw=0.9,
+                label=name,
+            )
     ax.set_xlabel("t [s]")
     ax.set_ylabel("leg joint torque [N m]")
     ax.legend(fontsize=6, ncol=2)
