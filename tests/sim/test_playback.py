@@ -71,3 +71,34 @@ def test_presets_walk_or_fall_as_reported() -> None:
     assert abs(ald.lateral_deviation) < 0.1
     ele = simulate(gait_joints(generate(load_gait("elementary")[0])))
     assert ele.fell and ele.t_fall < 2.0
+
+
+@pytest.mark.slow
+def test_slowed_gait_zmp_follows_the_model() -> None:
+    """Double-support gait, all durations x 4, sway +-40 mm (the presets' +-20 mm cannot hold a
+    quasi-static walk). Unfiltered, the simulated contact ZMP differs from the model ZMP by
+    ~18 mm RMS, almost all of it a 7-9 Hz rocking mode of the robot on its servos; below 2 Hz
+    (the slowed walk's content is below 0.5 Hz) it follows the model within 5 mm RMS."""
+    from scipy.signal import butter, filtfilt
+
+    from naogait.dynamics.gait_dynamics import gait_dynamics
+
+    k = 4.0
+    p = load_gait("double-support")[0].replace(dy_p=Staged(0.04, 0.08, 0.04), ns=5)
+    p = p.replace(
+        T1=p.T1 * k,
+        T2=p.T2 * k,
+        T3=p.T3 * k,
+        Td=p.Td * k,
+        T_before=p.T_before * k,
+        T_after=p.T_after * k,
+    )
+    traj = generate(p)
+    jt = gait_joints(traj)
+    r = simulate(jt)
+    assert not r.fell
+    d = gait_dynamics(traj, jt)
+    model = np.stack([np.interp(r.t, d.t, d.zmp[:, i]) for i in range(2)], axis=1)
+    low = filtfilt(*butter(2, 2.0 / 50.0), r.zmp_contact, axis=0)
+    rms = float(np.sqrt(np.mean(np.sum((low - model) ** 2, axis=1))))
+    assert rms < 5e-3
