@@ -102,3 +102,35 @@ def test_slowed_gait_zmp_follows_the_model() -> None:
     low = filtfilt(*butter(2, 2.0 / 50.0), r.zmp_contact, axis=0)
     rms = float(np.sqrt(np.mean(np.sum((low - model) ** 2, axis=1))))
     assert rms < 5e-3
+
+
+def test_current_log_figures(tmp_path, capsys) -> None:
+    """A log in NAOqi's ElectricCurrent format loads, integrates and plots (Figs. 7.12-7.15)."""
+    import json
+
+    from naogait.cli.main import main
+
+    t = np.linspace(0.0, 2.0, 201)
+    keys = [f"Device/SubDeviceList/{j}/ElectricCurrent/Sensor/Value" for j in c.JOINT_NAMES[7:19]]
+    rows = [",".join(["time", *keys])] + [
+        ",".join(f"{v:.6f}" for v in [tk, *([0.5] * len(keys))]) for tk in t
+    ]
+    f = tmp_path / "cur.csv"
+    f.write_text("\n".join(rows) + "\n")
+    assert (
+        main(
+            [
+                "currents",
+                str(f),
+                "--gait",
+                "oscillating",
+                "--json",
+                "--plot",
+                str(tmp_path / "c.png"),
+            ]
+        )
+        == 0
+    )
+    info = json.loads(capsys.readouterr().out)
+    assert info["total_charge_a_s"] == pytest.approx(12 * 0.5 * 2.0, rel=0.01)
+    assert len(info["charge_per_step_a_s"]) == 4 and (tmp_path / "c.png").exists()

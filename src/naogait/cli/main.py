@@ -12,6 +12,7 @@ from collections.abc import Sequence
 from naogait import __version__
 from naogait.cli import (
     compare_cmd,
+    currents_cmd,
     demo_cmd,
     export_cmd,
     fk_cmd,
@@ -38,6 +39,7 @@ def build_parser() -> Parser:
     sub.required = True
     for module in (
         compare_cmd,
+        currents_cmd,
         demo_cmd,
         export_cmd,
         model_cmd,
