@@ -60,7 +60,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
 def run_export(args: argparse.Namespace) -> int:
     if not args.transition > 0:
         raise UsageError("--transition must be a positive number of seconds")
-    jt, name = joints_for(args.gait, args.rate, args.arm_swing)
+    _, jt, name = joints_for(args.gait, args.rate, args.arm_swing)
     fell_at = None
     if not args.no_sim_check:
         from naogait.sim.playback import simulate
@@ -117,7 +117,7 @@ def run_analyze(args: argparse.Namespace) -> int:
         if args.gait:
             from naogait.sim.playback import simulate
 
-            jt, _ = joints_for(args.gait, DEFAULT_RATE, 0.0)
+            _, jt, _ = joints_for(args.gait, DEFAULT_RATE, 0.0)
             sim = simulate(jt)
             ax.plot(sim.zmp_fsr[:, 0] * 1e3, sim.zmp_fsr[:, 1] * 1e3, label="simulated (FSR)")
         ax.set_xlabel("x [mm]")

@@ -11,7 +11,7 @@ from naogait.cli.common import to_json
 from naogait.files import write_atomic
 from naogait.gait import feasibility
 from naogait.gait.presets import PRESETS, load_gait
-from naogait.gait.trajectory import DEFAULT_RATE, generate
+from naogait.gait.trajectory import DEFAULT_RATE, GaitTrajectory, generate
 from naogait.kinematics.joints import JointTrajectory, gait_joints
 from naogait.model import constants as c
 
@@ -42,16 +42,18 @@ def joints_csv(jt: JointTrajectory) -> str:
     return out.getvalue()
 
 
-def joints_for(spec: str, rate: float, arm_swing_deg: float) -> tuple[JointTrajectory, str]:
-    """Load, sample, check and solve a gait."""
+def joints_for(
+    spec: str, rate: float, arm_swing_deg: float
+) -> tuple[GaitTrajectory, JointTrajectory, str]:
+    """Load, sample, check and solve a gait: (trajectory, joint trajectory, name)."""
     params, meta = load_gait(spec)
     traj = generate(params, rate)
     feasibility.check(traj)
-    return gait_joints(traj, np.radians(arm_swing_deg)), meta.get("name", spec)
+    return traj, gait_joints(traj, np.radians(arm_swing_deg)), meta.get("name", spec)
 
 
 def run(args: argparse.Namespace) -> int:
-    jt, name = joints_for(args.gait, args.rate, args.arm_swing)
+    _, jt, name = joints_for(args.gait, args.rate, args.arm_swing)
     if args.csv:
         write_atomic(args.csv, joints_csv(jt))
     if args.plot:

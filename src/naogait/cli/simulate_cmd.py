@@ -73,11 +73,7 @@ def _series(r: SimResult) -> bytes:
 
 
 def run(args: argparse.Namespace) -> int:
-    from naogait.gait.presets import load_gait
-    from naogait.gait.trajectory import generate
-
-    jt, name = joints_for(args.gait, args.rate, 0.0)
-    traj = generate(load_gait(args.gait)[0], args.rate)
+    traj, jt, name = joints_for(args.gait, args.rate, 0.0)
     r = simulate(jt)
     info = {"gait": name} | summary(r)
     if args.out:

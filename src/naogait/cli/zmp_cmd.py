@@ -40,11 +40,7 @@ def dynamics_summary(d: GaitDynamics) -> dict[str, object]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from naogait.gait.presets import load_gait
-    from naogait.gait.trajectory import generate
-
-    jt, name = joints_for(args.gait, args.rate, 0.0)
-    traj = generate(load_gait(args.gait)[0], args.rate)
+    traj, jt, name = joints_for(args.gait, args.rate, 0.0)
     d = gait_dynamics(traj, jt)
     if args.plot:
         from naogait.report.figures import save
