@@ -14,6 +14,7 @@ from naogait.cli.joints_cmd import joints_for
 from naogait.files import write_atomic, write_atomic_bytes
 from naogait.gait.presets import PRESETS
 from naogait.gait.trajectory import DEFAULT_RATE
+from naogait.kinematics.joints import JointTrajectory
 from naogait.sim.playback import simulate
 from naogait.sim.result import SimResult
 
@@ -72,6 +73,66 @@ def _series(r: SimResult) -> bytes:
     return buf.getvalue()
 
 
+def _replay(jt: JointTrajectory):
+    import mujoco
+
+    from naogait.sim.config import SimConfig
+    from naogait.sim.model import sim_model
+    from naogait.sim.playback import _targets, initial_state
+
+    cfg = SimConfig()
+    sim = sim_model(cfg.servo, cfg.timestep)
+    data = mujoco.MjData(sim.model)
+    mujoco.mj_setState(sim.model, data, initial_state(jt, sim), mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    frame = round(0.01 / cfg.timestep)
+    for k, u in enumerate(_targets(jt, sim, cfg, round(cfg.settle / cfg.timestep))):
+        data.ctrl[:] = u
+        mujoco.mj_step(sim.model, data)
+        if k % frame == 0:
+            yield sim.model, data
+
+
+def view(jt: JointTrajectory) -> str:
+    """Replay the walk in MuJoCo's interactive viewer (needs a display)."""
+    if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
+        return "naogait: --view needs a display; none is available here, nothing shown"
+    import time
+
+    import mujoco.viewer
+
+    viewer = None
+    for model, data in _replay(jt):
+        if viewer is None:
+            viewer = mujoco.viewer.launch_passive(model, data)
+        if not viewer.is_running():
+            break
+        viewer.sync()
+        time.sleep(0.01)
+    return "naogait: viewer closed"
+
+
+def video(jt: JointTrajectory, path: str) -> str:
+    """Render the walk offscreen to an MP4 (needs an OpenGL backend and imageio-ffmpeg)."""
+    try:
+        import imageio.v2 as imageio
+        import mujoco
+
+        frames = []
+        renderer = None
+        for model, data in _replay(jt):
+            if renderer is None:
+                renderer = mujoco.Renderer(model, 480, 640)
+            renderer.update_scene(data)
+            frames.append(renderer.render().copy())
+    except Exception as exc:  # no GL context or no encoder: a one-line message, no file
+        return (
+            f"naogait: --video needs an offscreen OpenGL backend (MUJOCO_GL=egl/osmesa) "
+            f"and imageio-ffmpeg; not available here ({type(exc).__name__}), no video"
+        )
+    imageio.mimwrite(path, frames, fps=100)
+    return f"wrote {path}"
+
+
 def run(args: argparse.Namespace) -> int:
     traj, jt, name = joints_for(args.gait, args.rate, 0.0)
     r = simulate(jt)
@@ -86,16 +147,9 @@ def run(args: argparse.Namespace) -> int:
 
         save(sim_figure(r, traj.footprints, f"{name}: MuJoCo simulation"), out / "sim.png")
     if args.view:
-        print(
-            "naogait: --view needs a display; none is available here"
-            if not os.environ.get("DISPLAY")
-            else "naogait: open the model with `python -m mujoco.viewer --mjcf build/nao.xml`"
-        )
+        print(view(jt))
     if args.video:
-        print(
-            "naogait: --video needs an offscreen OpenGL backend (MUJOCO_GL=egl or osmesa);"
-            " none is configured here, no video written"
-        )
+        print(video(jt, args.video))
     if args.json:
         print(to_json(info))
     else:
