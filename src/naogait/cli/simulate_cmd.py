@@ -5,7 +5,9 @@ from __future__ import annotations
 import argparse
 import io
 import os
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -73,7 +75,9 @@ def _series(r: SimResult) -> bytes:
     return buf.getvalue()
 
 
-def _replay(jt: JointTrajectory):
+def _replay(jt: JointTrajectory) -> Iterator[tuple[Any, Any]]:
+    """Step the walk as :func:`naogait.sim.playback.simulate` does, yielding (model, data)
+    every 10 ms."""
     import mujoco
 
     from naogait.sim.config import SimConfig
