@@ -35,3 +35,14 @@ def test_optimize_and_sensitivity_cli(capsys: pytest.CaptureFixture[str], tmp_pa
     assert {r[0] for r in ranking} == {"dy_p", "dz_p", "dy_f", "dz_f", "dlambda_p"}
     assert main(["optimize", "--params", "dy_p", "--out", str(tmp_path)]) == 2
     assert "two --params" in capsys.readouterr().err
+
+
+def test_search_over_any_parameter_within_its_budget(tmp_path: Path) -> None:
+    base = load_gait("double-support")[0].replace(ns=5)
+    res = search(
+        base, ("dy_p", "T2"), [(30.0, 50.0), (0.45, 0.55)], budget=12, progress=lambda _: None
+    )
+    assert res.evaluations <= 12
+    assert 0.45 <= res.best_params.T2 <= 0.55
+    with pytest.raises(Exception, match="valid parameters"):
+        search(base, ("stride",), [(0.0, 1.0)], budget=8)

@@ -29,7 +29,13 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.add_argument(
         "--params",
         default="dy_p,dz_f",
-        help=f"comma-separated, from {', '.join(CANDIDATES)} (paraboloid: two)",
+        help="comma-separated gait parameters (paraboloid: two; default the chapter-7 W1, W2);"
+        f" default bounds exist for {', '.join(CANDIDATES)}",
+    )
+    p.add_argument(
+        "--bounds",
+        default="",
+        help="de: low:high per parameter in thesis units, comma-separated (e.g. 30:60,15:30)",
     )
     p.add_argument("--budget", type=int, default=30, help="simulated walks (de)")
     p.add_argument("--threads", type=int, default=2, help="parallel simulations")
@@ -43,6 +49,27 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     s.add_argument("--no-pairs", action="store_true", help="one at a time only")
     s.add_argument("--json", action="store_true", help="print the result as JSON")
     s.set_defaults(run=run_sensitivity)
+
+
+def _bounds(text: str, names: tuple[str, ...]) -> list[tuple[float, float]]:
+    if not text:
+        missing = [n for n in names if n not in DEFAULT_BOUNDS]
+        if missing:
+            raise UsageError(f"--bounds is needed for {', '.join(missing)} (no default bounds)")
+        return [DEFAULT_BOUNDS[n] for n in names]
+    out = []
+    for item in text.split(","):
+        lo, sep, hi = item.partition(":")
+        try:
+            pair = (float(lo), float(hi))
+        except ValueError:
+            raise UsageError(f"--bounds expects low:high pairs, got {item!r}") from None
+        if not sep:
+            raise UsageError(f"--bounds expects low:high pairs, got {item!r}")
+        out.append(pair)
+    if len(out) != len(names):
+        raise UsageError(f"--bounds has {len(out)} pairs for {len(names)} parameters")
+    return out
 
 
 def run(args: argparse.Namespace) -> int:
@@ -67,9 +94,7 @@ def run(args: argparse.Namespace) -> int:
         }
         best = res.optimum
     else:
-        bounds = [DEFAULT_BOUNDS[n] for n in names if n in DEFAULT_BOUNDS]
-        if len(bounds) != len(names):
-            raise UsageError(f"--params must be among {', '.join(CANDIDATES)}")
+        bounds = _bounds(args.bounds, names)
         sr = search(base, names, bounds, args.budget, args.threads, out / "results.jsonl")
         info = {
             "method": "de",

@@ -9,13 +9,13 @@ every walk that stays up.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
-from naogait.errors import NaogaitError
+from naogait.errors import NaogaitError, ParameterError
 from naogait.gait import feasibility
-from naogait.gait.params import GaitParams, Staged
+from naogait.gait.params import ANGLE_FIELDS, LENGTH_FIELDS, GaitParams, Staged
 from naogait.gait.trajectory import generate
 from naogait.kinematics.joints import gait_joints
 from naogait.sim.config import SimConfig
@@ -28,12 +28,30 @@ PENALTY_MM = 1000.0
 CANDIDATES = ("dy_p", "dz_p", "dy_f", "dz_f", "dlambda_p")
 
 
+#: Every gait parameter an optimiser may vary (numeric fields of GaitParams).
+TUNABLE = tuple(
+    f.name for f in fields(GaitParams) if f.name not in ("ns", "first_swing", "free_foot_yaw")
+)
+
+
+def thesis_unit(name: str) -> float:
+    """SI value of one thesis unit of a parameter (mm -> m, deg -> rad, s -> s)."""
+    if name in ANGLE_FIELDS:
+        return float(np.pi / 180.0)
+    return 1e-3 if name in LENGTH_FIELDS else 1.0
+
+
 def with_variable(p: GaitParams, name: str, value: float) -> GaitParams:
-    """Set a chapter-7 variable in thesis units: the cruise value, and the start/stop values
-    in the same proportion as before (the lateral sway keeps start = stop = cruise / 2 when it
-    was so)."""
-    si = value * (np.pi / 180.0 if name.startswith("dlambda") else 1e-3)
-    old: Staged = getattr(p, name)
+    """Set a parameter, given in thesis units (mm, deg, s). A staged parameter gets ``value``
+    as its cruise value and keeps the proportion of its start/stop values (the lateral sway
+    keeps start = stop = cruise / 2 when it was so; a zero parameter gets the value in every
+    stage, the sway half of it at start and stop)."""
+    if name not in TUNABLE:
+        raise ParameterError("params", name, f"valid parameters: {', '.join(TUNABLE)}")
+    si = value * thesis_unit(name)
+    old = getattr(p, name)
+    if not isinstance(old, Staged):
+        return p.replace(**{name: si})
     if old.cruise != 0.0:
         k = si / old.cruise
         new = Staged(old.start * k, si, old.stop * k)

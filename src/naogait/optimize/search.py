@@ -20,9 +20,9 @@ from scipy.optimize import differential_evolution
 
 from naogait.errors import ParameterError
 from naogait.gait.params import GaitParams
-from naogait.optimize.objective import CANDIDATES, Evaluation, evaluate, with_variable
+from naogait.optimize.objective import TUNABLE, Evaluation, evaluate, with_variable
 
-#: Default bounds of the chapter-7 variables [mm or deg].
+#: Default bounds of the chapter-7 variables [mm or deg]; other parameters need --bounds.
 DEFAULT_BOUNDS = {
     "dy_p": (30.0, 60.0),
     "dz_p": (-3.0, 3.0),
@@ -103,11 +103,18 @@ def search(
     seed: int = 0,
     progress: Callable[[str], None] | None = None,
 ) -> SearchResult:
-    """Differential evolution over ``names`` within ``bounds`` using at most ``budget``
-    simulated walks (populations of 5 x dims, each simulated as one batch)."""
+    """Differential evolution over ``names`` within ``bounds`` (thesis units) using at most
+    ``budget`` simulated walks (populations of up to 5 x dims, each simulated as one batch)."""
     for n in names:
-        if n not in CANDIDATES:
-            raise ParameterError("params", n, f"valid parameters: {', '.join(CANDIDATES)}")
+        if n not in TUNABLE:
+            raise ParameterError("params", n, f"valid parameters: {', '.join(TUNABLE)}")
+    if len(bounds) != len(names):
+        raise ParameterError(
+            "bounds", list(bounds), f"needs one (low, high) per parameter ({len(names)})"
+        )
+    for n, (lo, hi) in zip(names, bounds, strict=True):
+        if not lo < hi:
+            raise ParameterError(f"bounds[{n}]", (lo, hi), "needs low < high")
     if budget < 4:
         raise ParameterError("budget", budget, "must be at least 4 simulated walks")
     store = ResultsFile(results, names)
@@ -125,9 +132,9 @@ def search(
         log(f"[{count[0]:4d}/{budget}] simulated; best in this batch {f.min():.2f} mm")
         return f
 
-    popsize = 5
     dims = len(names)
-    maxiter = max(1, budget // (popsize * dims) - 1)
+    popsize = max(1, min(5, budget // dims))  # population = popsize x dims <= budget
+    maxiter = max(0, budget // (popsize * dims) - 1)
     differential_evolution(
         batch,
         list(bounds),
