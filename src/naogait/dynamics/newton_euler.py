@@ -27,7 +27,7 @@ from naogait.model import constants as c
 from naogait.model import fk
 
 GRAVITY_VECTOR = np.array([0.0, 0.0, -c.GRAVITY])  # [m/s^2]
-_SOLE_TO_ANKLE = fk._T(np.eye(3), (0.0, 0.0, c.FOOT_HEIGHT))
+_SOLE_TO_ANKLE = fk.T_SOLE_ANKLE
 
 
 @dataclass(frozen=True)

@@ -23,6 +23,7 @@ from naogait.model import mapping, mdh
 
 
 def _T(R: list[list[float]] | np.ndarray, p: tuple[float, float, float]) -> np.ndarray:
+    """A read-only homogeneous transform from a rotation and a translation [m]."""
     T = np.eye(4)
     T[:3, :3] = R
     T[:3, 3] = p
@@ -41,6 +42,9 @@ T_TORSO_P: Final = _T(np.eye(3), (0.0, 0.0, -mdh.P_BELOW_TORSO))
 T_17_WRIST: Final = _T([[0, 0, 1], [0, -1, 0], [1, 0, 0]], (0.0, 0.0, 0.0))
 T_24_HEAD: Final = _T([[0, 0, 1], [1, 0, 0], [0, 1, 0]], (0.0, 0.0, 0.0))
 T_WRIST_HAND: Final = _T(np.eye(3), (c.HAND_OFFSET_X, 0.0, -c.HAND_OFFSET_Z))
+
+#: Sole -> ankle frame of either foot: 45.19 mm up along the foot's z axis.
+T_SOLE_ANKLE: Final = _T(np.eye(3), (0.0, 0.0, c.FOOT_HEIGHT))
 
 _MIRROR: Final = np.diag([1.0, -1.0, 1.0, 1.0])
 

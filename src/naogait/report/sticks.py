@@ -26,7 +26,7 @@ def body_points(
     for n, k in enumerate(idx):
         side: c.Side = "left" if jt.support_left[k] else "right"
         tr = rooted_tree(side)
-        T = soles[side][n : n + 1] @ fk._T(np.eye(3), (0.0, 0.0, c.FOOT_HEIGHT))
+        T = soles[side][n : n + 1] @ fk.T_SOLE_ANKLE
         m = body_motion(tr, T, jt.q[k : k + 1], z, z)
         for b, name in enumerate(tr.bodies):
             pts[n, names.index(name)] = m.p[b, :, 0]
