@@ -71,3 +71,25 @@ def test_stand_and_demo(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> N
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["mdh_vs_mujoco_max_error"] < 1e-9
     assert summary["stand_5s"]["height_drift_m"] < 5e-3
+
+
+@pytest.mark.parametrize(
+    ("argv", "needle"),
+    [
+        (["compare", "nope"], "valid presets"),
+        (["simulate", "nope"], "valid presets"),
+        (["zmp", "/no/file.toml"], "does not exist"),
+        (["joints", "aldebaran", "--rate", "-3"], "rate"),
+        (["export", "aldebaran", "--naoqi", "x", "--transition", "0"], "--transition"),
+        (["analyze", "/no/rec.csv"], "cannot be read"),
+        (["currents", "/no/log.csv"], "cannot be read"),
+        (["optimize", "--method", "de", "--params", "T2"], "--bounds is needed for T2"),
+        (["optimize", "--method", "de", "--params", "dy_p", "--bounds", "3"], "low:high"),
+        (["identify", "/no/joints.csv"], "cannot be read"),
+    ],
+)
+def test_every_verb_reports_user_errors_in_one_line(
+    capsys: pytest.CaptureFixture[str], argv: list[str], needle: str
+) -> None:
+    code, out, err = _run(capsys, *argv)
+    assert code == 2 and err.count("\n") == 1 and needle in err and "Traceback" not in err
