@@ -91,5 +91,5 @@ def test_stand_and_demo(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> N
 def test_every_verb_reports_user_errors_in_one_line(
     capsys: pytest.CaptureFixture[str], argv: list[str], needle: str
 ) -> None:
-    code, out, err = _run(capsys, *argv)
+    code, _, err = _run(capsys, *argv)
     assert code == 2 and err.count("\n") == 1 and needle in err and "Traceback" not in err
