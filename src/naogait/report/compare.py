@@ -13,6 +13,7 @@ from naogait.gait import feasibility
 from naogait.gait.presets import load_gait
 from naogait.gait.trajectory import GaitTrajectory, generate
 from naogait.kinematics.joints import JointTrajectory, gait_joints
+from naogait.model import constants as c
 from naogait.report.figures import new_figure, png_bytes
 from naogait.sim.playback import simulate_batch
 from naogait.sim.result import SimResult
@@ -88,6 +89,11 @@ def table(runs: list[GaitRun]) -> list[dict[str, object]]:
                 "delta_w_fsr_L_mm": g.fsr.delta_w["left"] * 1e3,
                 "delta_k_sim_mm": [round(s.delta_k * 1e3, 2) for s in g.contact.steps],
                 "zmp_margin_model_min_mm": float(g.dynamics.margin.min() * 1e3),
+                "model_torque_over_limit": [
+                    f"{n} {np.abs(g.dynamics.tau[:, j]).max():.2f}/{c.MAX_TORQUE[j]:.2f} N m"
+                    for j, n in enumerate(c.JOINT_NAMES)
+                    if np.abs(g.dynamics.tau[:, j]).max() > c.MAX_TORQUE[j]
+                ],
                 "fell": r.fell,
                 "fall_time_s": r.t_fall if r.fell else None,
                 "distance_m": r.distance,
@@ -248,6 +254,18 @@ def explanation(rows: list[dict[str, object]]) -> str:
                 "were tuned to change this (docs/simulation.md)."
             )
         )
+    over = [
+        f"{r['gait']} ({', '.join(str(x) for x in r['model_torque_over_limit'])})"  # type: ignore[attr-defined]
+        for r in rows
+        if r["model_torque_over_limit"]
+    ]
+    if over:
+        parts.append(
+            "The planned motion asks more torque than the servos give for "
+            + "; ".join(over)
+            + ": in simulation these joints saturate and track their targets less well, "
+            "which also degrades those walks."
+        )
     return " ".join(parts)
 
 
@@ -271,6 +289,7 @@ def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
         "energy_j",
         "charge_a_s",
         "thesis_F_eR_F_eL_mm",
+        "model_torque_over_limit",
     ]
 
     def fmt(v: object) -> str:
