@@ -1,10 +1,16 @@
 """Simulation throughput: naogait's playback vs raw ``mujoco.mj_step`` on the same model.
 
 Run: .venv/bin/python benchmarks/bench_sim.py
-Prints, in one run: raw mj_step steps/s (Python loop, no sensors processed), naogait's
-simulate() physics steps/s including trajectory interpolation, rollout and all sensor
-post-processing (goal >= 0.85 of raw), the real-time factor of a ~10 s walk on one core
-(goal >= 100x), and batch throughput on 1 and 2 threads.
+Prints, in one run:
+* raw ``mj_step`` steps/s: a Python loop stepping the model the walk is played on (still arm
+  and head joints welded, as ``simulate`` does by default), from the same initial state with
+  the same controls, processing no sensors;
+* naogait's ``simulate()`` physics steps/s, including the servo feedforward, the control
+  interpolation, ``mujoco.rollout`` and all sensor post-processing (goal >= 0.85 of raw);
+* the same raw loop on the full 30-DOF model, for reference;
+* the real-time factor of a 10.5 s walk on one core (goal >= 100x);
+* batch throughput on 1 and 2 threads.
+Each figure is the best of several runs (this machine's timings vary by ~30 % between runs).
 """
 
 from __future__ import annotations
@@ -18,46 +24,70 @@ from naogait.gait.presets import load_gait
 from naogait.gait.trajectory import generate
 from naogait.kinematics.joints import gait_joints
 from naogait.sim.config import SimConfig
-from naogait.sim.model import sim_model
-from naogait.sim.playback import simulate, simulate_batch
+from naogait.sim.playback import _controls, initial_state, playback_model, simulate, simulate_batch
+
+REPEATS = 5
+
+
+def raw_loop(model: mujoco.MjModel, state0: np.ndarray, controls: np.ndarray) -> float:
+    """Best wall time [s] of a Python mj_step loop over the controls."""
+    data = mujoco.MjData(model)
+    best = np.inf
+    for _ in range(REPEATS):
+        mujoco.mj_setState(model, data, state0, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+        t0 = time.perf_counter()
+        for u in controls:
+            data.ctrl[:] = u
+            mujoco.mj_step(model, data)
+        best = min(best, time.perf_counter() - t0)
+    return best
 
 
 def main() -> None:
     p = load_gait("aldebaran")[0].replace(ns=19)  # 10.5 s of walking
     jt = gait_joints(generate(p))
     cfg = SimConfig()
-    sim = sim_model(cfg.servo, cfg.timestep)
-    n_steps = round((jt.t[-1] + cfg.settle) / cfg.timestep)
+    n_settle = round(cfg.settle / cfg.timestep)
+    sims = {
+        "played": playback_model(jt, cfg),
+        "full": playback_model(jt, SimConfig(freeze_still_joints=False)),
+    }
+    raw = {}
+    for name, sim in sims.items():
+        controls, _ = _controls(jt, sim, cfg, n_settle)
+        raw[name] = len(controls) / raw_loop(sim.model, initial_state(jt, sim), controls)
+    n_steps = len(controls)
 
-    data = mujoco.MjData(sim.model)
-    sim.set_posture(data, jt.q[0])
-    t0 = time.perf_counter()
-    for _ in range(n_steps):
-        mujoco.mj_step(sim.model, data)
-    raw = n_steps / (time.perf_counter() - t0)
-
-    simulate(jt, cfg)  # warm-up
+    simulate(jt, cfg)  # warm-up (model build, compiled kernels)
     best = np.inf
-    for _ in range(3):
+    for _ in range(REPEATS):
         t0 = time.perf_counter()
         simulate(jt, cfg)
         best = min(best, time.perf_counter() - t0)
     ours = n_steps / best
+    played = sims["played"].model
     print(
         f"walk: {jt.t[-1]:.1f} s + {cfg.settle} s settling = {n_steps} physics steps of "
-        f"{cfg.timestep * 1e3:.0f} ms"
+        f"{cfg.timestep * 1e3:.0f} ms; played on nv = {played.nv} (arms and head welded), "
+        f"full model nv = {sims['full'].model.nv}"
     )
-    print(f"raw mj_step loop:      {raw:9.0f} steps/s")
-    print(f"naogait simulate():    {ours:9.0f} steps/s  ({ours / raw:.2f} of raw; goal >= 0.85)")
+    print(f"raw mj_step loop, played model: {raw['played']:9.0f} steps/s")
+    print(
+        f"naogait simulate():             {ours:9.0f} steps/s  "
+        f"({ours / raw['played']:.2f} of raw; goal >= 0.85)"
+    )
+    print(f"raw mj_step loop, full model:   {raw['full']:9.0f} steps/s")
     print(
         f"real-time factor of the {jt.t[-1]:.1f} s walk on one core: "
         f"{jt.t[-1] / best:.0f}x (goal >= 100x)"
     )
     jts = [jt] * 8
     for threads in (1, 2):
-        t0 = time.perf_counter()
-        simulate_batch(jts, cfg, threads=threads)
-        dt = time.perf_counter() - t0
+        dt = np.inf
+        for _ in range(3):
+            t0 = time.perf_counter()
+            simulate_batch(jts, cfg, threads=threads)
+            dt = min(dt, time.perf_counter() - t0)
         print(
             f"batch of 8 walks on {threads} thread(s): {8 / dt:.2f} walks/s, "
             f"{8 * n_steps / dt:.0f} steps/s"

@@ -21,6 +21,26 @@ def test_compare_default_gaits(capsys: pytest.CaptureFixture[str], tmp_path: Pat
     # the model-ZMP ordering of the thesis (Table 7.3), as measured
     model = {g: r["delta_w_model_R_mm"] + r["delta_w_model_L_mm"] for g, r in rows.items()}
     assert model["aldebaran"] > model["double-support"] > model["optimized"]
+    # ... and, since the servos get the planned torques, the simulation's too (measured
+    # 45.9, 39.9, 38.8 mm), each walk within 10 mm RMS of its planned ZMP (measured 5.2-5.8)
+    sim = {g: r["delta_w_sim_R_mm"] + r["delta_w_sim_L_mm"] for g, r in rows.items()}
+    assert sim["aldebaran"] > sim["double-support"] > sim["optimized"]
+    for r in rows.values():
+        assert r["zmp_sim_vs_model_rms_mm"] < 10.0
+        assert r["servo_torque_over_limit"] == []
     assert "Measured ordering" in info["explanation"]
     page = (tmp_path / "index.html").read_text()
     assert page.count("data:image/png;base64,") >= 6 and "Table 7.3" in page
+
+
+def test_over_limit_names_the_saturating_motors() -> None:
+    """The oscillating gait (chapter 6, no double support) asks the ankle rolls for about
+    5 N m against their 3.35 N m."""
+    from naogait.gait.presets import load_gait
+    from naogait.gait.trajectory import generate
+    from naogait.kinematics.joints import gait_joints
+    from naogait.report.compare import over_limit
+
+    found = over_limit(gait_joints(generate(load_gait("oscillating")[0])))
+    assert any(f.startswith("LAnkleRoll ") and f.endswith("/3.35 N m") for f in found)
+    assert over_limit(gait_joints(generate(load_gait("aldebaran")[0]))) == []

@@ -25,11 +25,7 @@ from naogait.model.mjcf import build_mjcf
 from naogait.model.urdf import build_urdf
 from tests.conftest import random_postures
 
-RIGID = ServoParams(
-    kp=ServoParams().kp,
-    damping=ServoParams().kp.__class__({"leg": 0.0, "arm": 0.0, "head": 0.0}),
-    rotor_inertia=0.0,
-)
+RIGID = ServoParams(back_emf=0.0, rotor_inertia=0.0)
 N = 40
 
 

@@ -9,7 +9,8 @@ import pytest
 
 from naogait.cli.main import main
 from naogait.dynamics import margin, zmp
-from naogait.dynamics.gait_dynamics import gait_dynamics, load_sharing
+from naogait.dynamics.gait_dynamics import gait_dynamics
+from naogait.gait.loading import load_sharing
 from naogait.gait.presets import load_gait
 from naogait.gait.trajectory import PHASES, generate
 from naogait.kinematics.joints import gait_joints

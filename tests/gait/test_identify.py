@@ -98,6 +98,25 @@ def test_standing_still_is_not_a_walk() -> None:
         identify_joints(t, q)
 
 
+def test_sub_millimetre_lifts_are_not_steps() -> None:
+    """A foot that rises 0.3 mm (joint tracking error, noise) is not a swing; a 5 mm lift of
+    the same shape is one (MIN_LIFT = 1 mm)."""
+    from naogait.gait.identify import MIN_LIFT, _swings
+    from naogait.model import constants as c
+
+    t = np.linspace(0.0, 1.0, 101)
+    flat = np.tile([0.0, 0.0, c.FOOT_HEIGHT], (len(t), 1))
+    bump = np.where((t > 0.2) & (t < 0.6), np.sin(np.pi * (t - 0.2) / 0.4), 0.0)
+    found = []
+    for height in (0.3e-3, 5e-3):
+        lfoot = flat + np.outer(height * bump, [0.0, 0.0, 1.0])
+        zeros = np.zeros((len(t), 3))
+        obs = ObservedPoses(t, zeros, zeros, lfoot, zeros, flat, zeros)
+        found.append(len(_swings(obs, 1e-4)))
+    assert found == [0, 1]
+    assert MIN_LIFT == pytest.approx(1e-3)
+
+
 def test_bad_recordings(tmp_path: Path) -> None:
     f = tmp_path / "r.csv"
     f.write_text("time,LHipPitch\n0,0\n0.01,0\n")

@@ -62,26 +62,25 @@ def test_batch_on_two_threads_equals_single_runs() -> None:
         assert single.fell == r.fell
 
 
-@pytest.mark.slow
 def test_presets_walk_or_fall_as_reported() -> None:
-    """Measured with the default servos: the chapter-7 gaits walk about a metre; the
-    elementary gait (no lateral sway) falls sideways within its first steps."""
-    ald = simulate(gait_joints(generate(load_gait("aldebaran")[0])))
-    assert not ald.fell and ald.distance > 0.8
-    assert abs(ald.lateral_deviation) < 0.1
-    ele = simulate(gait_joints(generate(load_gait("elementary")[0])))
-    assert ele.fell and ele.t_fall < 2.0
+    """Measured with the default servos: the chapter-7 gaits walk their planned metre
+    (0.999-1.000 m, lateral deviation 0.7-1.3 mm); the elementary gait (no lateral sway)
+    falls sideways at 1.4 s."""
+    names = ("aldebaran", "double-support", "optimized", "elementary")
+    runs = simulate_batch([gait_joints(generate(load_gait(n)[0])) for n in names], threads=2)
+    for r in runs[:3]:
+        assert not r.fell and r.distance > 0.95
+        assert abs(r.lateral_deviation) < 0.02
+    assert runs[3].fell and runs[3].t_fall < 2.0
 
 
-@pytest.mark.slow
 def test_slowed_gait_zmp_follows_the_model() -> None:
     """Double-support gait, all durations x 4, sway +-40 mm (the presets' +-20 mm cannot hold a
-    quasi-static walk). Unfiltered, the simulated contact ZMP differs from the model ZMP by
-    ~18 mm RMS, almost all of it a 7-9 Hz rocking mode of the robot on its servos; below 2 Hz
-    (the slowed walk's content is below 0.5 Hz) it follows the model within 5 mm RMS."""
-    from scipy.signal import butter, filtfilt
-
+    quasi-static walk). The simulated contact ZMP, unfiltered, follows the model ZMP within
+    5 mm RMS (measured 1.7 mm); without the servos' torque feedforward the sag of the PD servos
+    lands every swing foot early and tilted, and the error is far larger (measured 13 mm)."""
     from naogait.dynamics.gait_dynamics import gait_dynamics
+    from naogait.sim.config import SimConfig
 
     k = 4.0
     p = load_gait("double-support")[0].replace(dy_p=Staged(0.04, 0.08, 0.04), ns=5)
@@ -95,13 +94,15 @@ def test_slowed_gait_zmp_follows_the_model() -> None:
     )
     traj = generate(p)
     jt = gait_joints(traj)
-    r = simulate(jt)
-    assert not r.fell
     d = gait_dynamics(traj, jt)
-    model = np.stack([np.interp(r.t, d.t, d.zmp[:, i]) for i in range(2)], axis=1)
-    low = filtfilt(*butter(2, 2.0 / 50.0), r.zmp_contact, axis=0)
-    rms = float(np.sqrt(np.mean(np.sum((low - model) ** 2, axis=1))))
-    assert rms < 5e-3
+    rms = []
+    for feedforward in (True, False):
+        r = simulate(jt, SimConfig(feedforward=feedforward))
+        assert not r.fell
+        model = np.stack([np.interp(r.t, d.t, d.zmp[:, i]) for i in range(2)], axis=1)
+        rms.append(float(np.sqrt(np.mean(np.sum((r.zmp_contact - model) ** 2, axis=1)))))
+    assert rms[0] < 5e-3
+    assert rms[1] > 2.0 * rms[0]
 
 
 def test_current_log_figures(tmp_path, capsys) -> None:

@@ -13,12 +13,15 @@ import numpy as np
 
 from naogait.cli.common import to_json
 from naogait.cli.joints_cmd import joints_for
+from naogait.dynamics.gait_dynamics import GaitDynamics, gait_dynamics
 from naogait.files import write_atomic, write_atomic_bytes
 from naogait.gait.presets import PRESETS
 from naogait.gait.trajectory import DEFAULT_RATE
 from naogait.kinematics.joints import JointTrajectory
+from naogait.sim.config import SimConfig
 from naogait.sim.playback import simulate
 from naogait.sim.result import SimResult
+from naogait.stability.evaluate import zmp_rms_from_model
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -29,12 +32,21 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--view", action="store_true", help="open MuJoCo's viewer (needs a display)")
     p.add_argument("--video", metavar="MP4", help="render offscreen (needs an OpenGL backend)")
+    p.add_argument(
+        "--no-feedforward",
+        action="store_true",
+        help="pure PD servos, without the model's torque feedforward (docs/simulation.md)",
+    )
     p.set_defaults(run=run)
 
 
-def summary(r: SimResult) -> dict[str, object]:
-    """The JSON summary of a simulated walk (SI units)."""
+def summary(r: SimResult, d: GaitDynamics | None = None) -> dict[str, object]:
+    """The JSON summary of a simulated walk (SI units); with the model dynamics of the played
+    gait, also the RMS distance of the simulated contact ZMP from the model ZMP."""
     walk = r.t < r.t_fall if r.fell else np.ones(len(r.t), bool)
+    extra: dict[str, object] = {}
+    if d is not None:
+        extra["zmp_contact_vs_model_rms_m"] = zmp_rms_from_model(r, d)
     return {
         "fell": r.fell,
         "fall_time_s": r.t_fall if r.fell else None,
@@ -51,6 +63,7 @@ def summary(r: SimResult) -> dict[str, object]:
         "zmp_fsr_vs_contact_rms_m": float(
             np.sqrt(np.mean(np.sum((r.zmp_fsr[walk] - r.zmp_contact[walk]) ** 2, axis=1)))
         ),
+        **extra,
         "samples": len(r.t),
     }
 
@@ -75,28 +88,26 @@ def _series(r: SimResult) -> bytes:
     return buf.getvalue()
 
 
-def _replay(jt: JointTrajectory) -> Iterator[tuple[Any, Any]]:
+def _replay(jt: JointTrajectory, cfg: SimConfig) -> Iterator[tuple[Any, Any]]:
     """Step the walk as :func:`naogait.sim.playback.simulate` does, yielding (model, data)
     every 10 ms."""
     import mujoco
 
-    from naogait.sim.config import SimConfig
-    from naogait.sim.model import sim_model
-    from naogait.sim.playback import _targets, initial_state
+    from naogait.sim.playback import _controls, initial_state, playback_model
 
-    cfg = SimConfig()
-    sim = sim_model(cfg.servo, cfg.timestep)
+    sim = playback_model(jt, cfg)
     data = mujoco.MjData(sim.model)
     mujoco.mj_setState(sim.model, data, initial_state(jt, sim), mujoco.mjtState.mjSTATE_FULLPHYSICS)
     frame = round(0.01 / cfg.timestep)
-    for k, u in enumerate(_targets(jt, sim, cfg, round(cfg.settle / cfg.timestep))):
+    controls, _ = _controls(jt, sim, cfg, round(cfg.settle / cfg.timestep))
+    for k, u in enumerate(controls):
         data.ctrl[:] = u
         mujoco.mj_step(sim.model, data)
         if k % frame == 0:
             yield sim.model, data
 
 
-def view(jt: JointTrajectory) -> str:
+def view(jt: JointTrajectory, cfg: SimConfig) -> str:
     """Replay the walk in MuJoCo's interactive viewer (needs a display)."""
     if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
         return "naogait: --view needs a display; none is available here, nothing shown"
@@ -105,7 +116,7 @@ def view(jt: JointTrajectory) -> str:
     import mujoco.viewer
 
     viewer = None
-    for model, data in _replay(jt):
+    for model, data in _replay(jt, cfg):
         if viewer is None:
             viewer = mujoco.viewer.launch_passive(model, data)
         if not viewer.is_running():
@@ -115,7 +126,7 @@ def view(jt: JointTrajectory) -> str:
     return "naogait: viewer closed"
 
 
-def video(jt: JointTrajectory, path: str) -> str:
+def video(jt: JointTrajectory, cfg: SimConfig, path: str) -> str:
     """Render the walk offscreen to an MP4 (needs an OpenGL backend and imageio-ffmpeg)."""
     try:
         import imageio.v2 as imageio
@@ -123,7 +134,7 @@ def video(jt: JointTrajectory, path: str) -> str:
 
         frames = []
         renderer = None
-        for model, data in _replay(jt):
+        for model, data in _replay(jt, cfg):
             if renderer is None:
                 renderer = mujoco.Renderer(model, 480, 640)
             renderer.update_scene(data)
@@ -139,8 +150,10 @@ def video(jt: JointTrajectory, path: str) -> str:
 
 def run(args: argparse.Namespace) -> int:
     traj, jt, name = joints_for(args.gait, args.rate, 0.0)
-    r = simulate(jt)
-    info = {"gait": name} | summary(r)
+    cfg = SimConfig(feedforward=not args.no_feedforward)
+    r = simulate(jt, cfg)
+    d = gait_dynamics(traj, jt)
+    info = {"gait": name, "feedforward": cfg.feedforward} | summary(r, d)
     if args.out:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
@@ -151,9 +164,9 @@ def run(args: argparse.Namespace) -> int:
 
         save(sim_figure(r, traj.footprints, f"{name}: MuJoCo simulation"), out / "sim.png")
     if args.view:
-        print(view(jt))
+        print(view(jt, cfg))
     if args.video:
-        print(video(jt, args.video))
+        print(video(jt, cfg, args.video))
     if args.json:
         print(to_json(info))
     else:
@@ -161,6 +174,7 @@ def run(args: argparse.Namespace) -> int:
         print(
             f"{name}: {state}; distance {r.distance:.3f} m, speed {r.speed:.3f} m/s, "
             f"lateral deviation {r.lateral_deviation * 1e3:.1f} mm, heading "
-            f"{np.degrees(r.heading_error):.1f} deg, energy {r.energy.total_energy:.1f} J"
+            f"{np.degrees(r.heading_error):.1f} deg, energy {r.energy.total_energy:.1f} J, "
+            f"contact ZMP vs model {zmp_rms_from_model(r, d) * 1e3:.1f} mm RMS"
         )
     return 0

@@ -9,8 +9,8 @@ import numpy as np
 
 from naogait.dynamics import margin, zmp
 from naogait.dynamics.newton_euler import inverse_dynamics
-from naogait.gait import profiles
-from naogait.gait.trajectory import PHASES, GaitTrajectory
+from naogait.gait.loading import load_sharing
+from naogait.gait.trajectory import GaitTrajectory
 from naogait.kinematics.joints import JointTrajectory
 from naogait.model.inertial import TOTAL_MASS
 
@@ -39,27 +39,6 @@ class GaitDynamics:
     load: np.ndarray
     margin: np.ndarray
     com: np.ndarray
-
-
-def load_sharing(traj: GaitTrajectory) -> np.ndarray:
-    """Weight share of the left foot per sample (N,): 1/0 in single support; in each double
-    support a cycloidal transfer to the new support foot; from 1/2 at rest before the walk and
-    back to 1/2 after it (docs/dynamics.md)."""
-    s, t = traj.schedule, traj.t
-    left = np.where(traj.phase == PHASES.index("left"), 1.0, 0.0)
-    support_left = np.array([sw == "right" for sw in s.swing], dtype=float)
-    # (start, end, share at start, share at end) of every both-feet-down interval
-    spans = [(0.0, float(s.t_lift[0]), 0.5, support_left[0])]
-    for k in range(1, traj.params.ns):
-        spans.append(
-            (float(s.t_start[k]), float(s.t_lift[k]), support_left[k - 1], support_left[k])
-        )
-    spans.append((float(s.t_end[-1]), float(s.duration), support_left[-1], 0.5))
-    for a, b, l0, l1 in spans:
-        m = (t >= a) & ((t < b) | ((b >= s.duration) & (t <= b)))
-        if b > a and m.any():
-            left[m] = l0 + (l1 - l0) * profiles.cycloid((t[m] - a) / (b - a))[0]
-    return left
 
 
 def gait_dynamics(

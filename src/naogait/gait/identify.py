@@ -26,6 +26,9 @@ from naogait.model import constants as c
 from naogait.model import fk
 
 LIFT_THRESHOLD = 1e-4  # [m] above the other sole's plane: that foot is in the air
+#: A detected swing whose ankle never rises this high [m] is not a step (joint tracking errors
+#: and sensor noise tilt the feet by tenths of a millimetre; any real foot lift is far higher).
+MIN_LIFT = 1e-3
 
 
 @dataclass(frozen=True)
@@ -133,7 +136,8 @@ def poses_from_joints(
 def _swings(obs: ObservedPoses, threshold: float) -> list[tuple[str, float, float]]:
     """Swing phases (side, lift-off, landing) [s]: detected where the ankle is higher than
     ``threshold``, then refined by fitting the lift law FH + A b((t - t0)/(t1 - t0)) to the
-    ankle height around each detection (the threshold alone detects late and lands early)."""
+    ankle height around each detection (the threshold alone detects late and lands early).
+    Detections that never rise :data:`MIN_LIFT` are dropped."""
     from naogait.gait.profiles import bump
 
     out = []
@@ -142,6 +146,8 @@ def _swings(obs: ObservedPoses, threshold: float) -> list[tuple[str, float, floa
         up = z > threshold
         edges = np.flatnonzero(np.diff(np.r_[0, up.astype(int), 0]))
         for a, b in zip(edges[::2], edges[1::2], strict=True):
+            if z[a:b].max() < MIN_LIFT:
+                continue
             t0, t1 = float(obs.t[max(a - 1, 0)]), float(obs.t[min(b, len(obs.t) - 1)])
             pad = 0.25 * (t1 - t0) + 0.02
             win = (obs.t >= t0 - pad) & (obs.t <= t1 + pad)

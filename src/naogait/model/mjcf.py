@@ -7,22 +7,33 @@
 * collision geometry: box soles of the sole size, capsules/boxes elsewhere; only the soles
   collide with each other, every geom collides with the floor (no other self-collision);
 * sites ``l_sole``/``r_sole`` and the 8 FSR sites on the soles;
-* 23 position actuators named after their motor joint, torque-limited;
+* 23 position actuators named after their motor joint, torque-limited, with the servo's
+  derivative gain as ``kv``; their control is not range-limited, because the playback shifts
+  it to put the D term on the error velocity and to add a torque feedforward
+  (``ctrl = q* + (kd dq* + tau_ff) / kp``, docs/simulation.md); the joint ranges stay;
+* soles: stiff, over-damped contacts (:data:`SOLE_SOLREF`), the rubber sole's dissipation;
 * a floor plane.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from naogait.errors import ParameterError
 from naogait.model import constants as c
 from naogait.model import tree
 from naogait.model.actuation import ServoParams
 from naogait.model.inertial import BODIES as INERTIALS
 
 TIMESTEP = 0.002  # [s]
+#: Contact softness (time constant [s], damping ratio [-]) of every geom: 4 ms is twice the
+#: 2 ms step (MuJoCo's stiffest safe value); the damping ratio 1.5 (over-damped) stands for the
+#: rubber sole's dissipation: at 1.0 the box soles chatter corner to corner under the stiff
+#: servos (docs/simulation.md, "Contacts").
+SOLE_SOLREF = (0.004, 1.5)
 FLOOR_FRICTION = 1.0  # sliding friction coefficient [-]
 
 # contype/conaffinity bits: floor 1; soles 2 (collide with floor and each other); others 4.
@@ -123,7 +134,7 @@ def fsr_zones(side: c.Side) -> dict[str, tuple[float, float, float, float]]:
     }
 
 
-def _sensors() -> list[str]:
+def _sensors(motors: list[str]) -> list[str]:
     out = ["  <sensor>"]
     for side in ("left", "right"):
         for fsr in c.FSR_NAMES[side]:
@@ -131,7 +142,7 @@ def _sensors() -> list[str]:
     for site in ("torso", "l_sole", "r_sole"):
         out.append(f'    <framepos name="{site}_pos" objtype="site" objname="{site}"/>')
         out.append(f'    <framequat name="{site}_quat" objtype="site" objname="{site}"/>')
-    for name in c.MOTOR_NAMES:
+    for name in motors:
         out.append(f'    <actuatorfrc name="{name}_torque" actuator="{name}"/>')
     out.append("  </sensor>")
     return out
@@ -141,16 +152,22 @@ def _body_xml(
     body: tree.TreeBody,
     servo: ServoParams,
     indent: int,
+    frozen: Mapping[str, float],
     pos: tuple[float, float, float] | None = None,
 ) -> list[str]:
     pad = "  " * indent
     ine = INERTIALS[body.name]
     inertia = ine.inertia
-    lines = [f'{pad}<body name={quoteattr(body.name)} pos="{_f(*(pos or body.pos))}">']
+    head = f'{pad}<body name={quoteattr(body.name)} pos="{_f(*(pos or body.pos))}"'
+    if body.joint is not None and body.joint in frozen:  # welded: the joint's rotation
+        # becomes the body's orientation
+        axis = c.JOINTS[body.joint].axis
+        head += f' axisangle="{_f(*axis, frozen[body.joint])}"'
+    lines = [head + ">"]
     if body.joint is None:
         lines.append(f'{pad}  <freejoint name="root"/>')
         lines.append(f'{pad}  <site name="torso" pos="0 0 0" size="0.005"/>')
-    else:
+    elif body.joint not in frozen:
         j = c.JOINTS[body.joint]
         lines.append(
             f'{pad}  <joint name="{j.name}" axis="{_f(*j.axis)}" range="{_f(j.lower, j.upper)}" '
@@ -163,34 +180,53 @@ def _body_xml(
     )
     lines += [f"{pad}  {g}" for g in _geoms(body.name)]
     for child in tree.children(body.name):
-        lines += _body_xml(child, servo, indent + 1)
+        lines += _body_xml(child, servo, indent + 1, frozen)
     lines.append(f"{pad}</body>")
     return lines
 
 
-def build_mjcf(servo: ServoParams | None = None, timestep: float = TIMESTEP) -> str:
+def build_mjcf(
+    servo: ServoParams | None = None,
+    timestep: float = TIMESTEP,
+    frozen: Mapping[str, float] | None = None,
+) -> str:
     """The Nao V5 MJCF as an XML string.
 
     Args:
         servo: servo parameters (defaults: :class:`ServoParams`).
         timestep: simulation step [s].
+        frozen: arm and head joints welded at a fixed angle [rad] (no joint, no actuator, no
+            torque sensor): what infinitely stiff servos holding a still joint amount to.
+            Leg joints cannot be frozen.
     """
     servo = servo or ServoParams()
+    frozen = dict(frozen or {})
+    legs = set(c.LEG_JOINTS["left"]) | set(c.LEG_JOINTS["right"])
+    for name in frozen:
+        if name not in c.JOINTS or name in legs:
+            raise ParameterError(
+                "frozen",
+                name,
+                "only arm and head joints can be frozen: "
+                + ", ".join(n for n in c.JOINT_NAMES if n not in legs),
+            )
+    motors = [n for n in c.MOTOR_NAMES if n not in frozen]
     root = tree.BODIES[0]
     actuators = []
-    for name in c.MOTOR_NAMES:
+    for name in motors:
         j = c.JOINTS[name]
         actuators.append(
             f'    <position name="{name}" joint="{name}" kp="{servo.joint_kp(name):.10g}" '
-            f'ctrlrange="{_f(j.lower, j.upper)}" forcerange="{_f(-j.max_torque, j.max_torque)}"/>'
+            f'kv="{servo.joint_kd(name):.10g}" ctrllimited="false" '
+            f'forcerange="{_f(-j.max_torque, j.max_torque)}"/>'
         )
-    body_lines = _body_xml(root, servo, 2, pos=(0.0, 0.0, standing_torso_height()))
+    body_lines = _body_xml(root, servo, 2, frozen, pos=(0.0, 0.0, standing_torso_height()))
     return "\n".join(
         [
             '<mujoco model="nao_v5">',
             '  <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>',
             f'  <option timestep="{timestep:.10g}" integrator="implicitfast" cone="elliptic"/>',
-            '  <default><geom solref="0.005 1" solimp="0.95 0.99 0.001"/></default>',
+            f'  <default><geom solref="{_f(*SOLE_SOLREF)}" solimp="0.95 0.99 0.001"/></default>',
             '  <visual><global offwidth="1280" offheight="720"/></visual>',
             "  <worldbody>",
             '    <light pos="0 0 3" dir="0 0 -1" directional="true"/>',
@@ -206,7 +242,7 @@ def build_mjcf(servo: ServoParams | None = None, timestep: float = TIMESTEP) -> 
             "  <actuator>",
             *actuators,
             "  </actuator>",
-            *_sensors(),
+            *_sensors(motors),
             "</mujoco>",
             "",
         ]

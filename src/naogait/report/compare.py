@@ -15,9 +15,11 @@ from naogait.gait.trajectory import GaitTrajectory, generate
 from naogait.kinematics.joints import JointTrajectory, gait_joints
 from naogait.model import constants as c
 from naogait.report.figures import new_figure, png_bytes
+from naogait.sim.feedforward import motor_feedforward
+from naogait.sim.model import sim_model
 from naogait.sim.playback import simulate_batch
 from naogait.sim.result import SimResult
-from naogait.stability.evaluate import model_stability, sim_stability
+from naogait.stability.evaluate import model_stability, sim_stability, zmp_rms_from_model
 from naogait.stability.indices import StabilityReport
 
 THESIS_TABLE_7_3 = {  # F_eR, F_eL [mm] as printed
@@ -71,6 +73,19 @@ def run_gaits(specs: list[str], threads: int = 2) -> list[GaitRun]:
     return out
 
 
+def over_limit(jt: JointTrajectory) -> list[str]:
+    """Motors whose planned torque (the servo feedforward: inverse dynamics of the planned
+    motion plus back-EMF, :mod:`naogait.sim.feedforward`) exceeds their maximum torque,
+    as "name peak/limit N m"."""
+    sim = sim_model()
+    tau = np.abs(motor_feedforward(jt, sim)).max(axis=0)
+    limit = sim.model.actuator_forcerange[:, 1]
+    names = [c.JOINT_NAMES[j] for j in np.flatnonzero(sim.ctrl_idx >= 0)]
+    return [
+        f"{n} {t:.2f}/{lim:.2f} N m" for n, t, lim in zip(names, tau, limit, strict=True) if t > lim
+    ]
+
+
 def table(runs: list[GaitRun]) -> list[dict[str, object]]:
     """One row per gait, like Table 7.3 plus the walk's outcome (mm, J, A s)."""
     rows = []
@@ -88,12 +103,9 @@ def table(runs: list[GaitRun]) -> list[dict[str, object]]:
                 "delta_w_fsr_R_mm": g.fsr.delta_w["right"] * 1e3,
                 "delta_w_fsr_L_mm": g.fsr.delta_w["left"] * 1e3,
                 "delta_k_sim_mm": [round(s.delta_k * 1e3, 2) for s in g.contact.steps],
+                "zmp_sim_vs_model_rms_mm": zmp_rms_from_model(r, g.dynamics) * 1e3,
                 "zmp_margin_model_min_mm": float(g.dynamics.margin.min() * 1e3),
-                "model_torque_over_limit": [
-                    f"{n} {np.abs(g.dynamics.tau[:, j]).max():.2f}/{c.MAX_TORQUE[j]:.2f} N m"
-                    for j, n in enumerate(c.JOINT_NAMES)
-                    if np.abs(g.dynamics.tau[:, j]).max() > c.MAX_TORQUE[j]
-                ],
+                "servo_torque_over_limit": over_limit(g.joints),
                 "fell": r.fell,
                 "fall_time_s": r.t_fall if r.fell else None,
                 "distance_m": r.distance,
@@ -245,19 +257,17 @@ def explanation(rows: list[dict[str, object]]) -> str:
             + (
                 "The simulated indices agree with it."
                 if [n for n in sim_order if n in thesis] == thesis
-                else "The simulated indices do not: in MuJoCo the rigid box soles carry "
-                "their load on four corner contacts, and under stiff position servos "
-                "each support foot rocks from edge to edge, so the simulated centre of "
-                "pressure sits near the sole edges (indices of 100+ mm, against the "
-                "thesis's 30-45 mm from Webots); the simulated indices then measure this "
-                "rocking more than the gait's balance. Neither the gaits nor the physics "
-                "were tuned to change this (docs/simulation.md)."
+                else "The simulated indices do not; the column zmp_sim_vs_model_rms_mm shows "
+                "how far each simulated walk departs from its planned ZMP (a few mm when the "
+                "servos deliver the planned torques; tens of mm when joints saturate). "
+                "Neither the gaits nor the physics were tuned to change this "
+                "(docs/simulation.md)."
             )
         )
     over = [
-        f"{r['gait']} ({', '.join(str(x) for x in r['model_torque_over_limit'])})"  # type: ignore[attr-defined]
+        f"{r['gait']} ({', '.join(str(x) for x in r['servo_torque_over_limit'])})"  # type: ignore[attr-defined]
         for r in rows
-        if r["model_torque_over_limit"]
+        if r["servo_torque_over_limit"]
     ]
     if over:
         parts.append(
@@ -281,6 +291,7 @@ def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
         "delta_w_sim_L_mm",
         "delta_w_fsr_R_mm",
         "delta_w_fsr_L_mm",
+        "zmp_sim_vs_model_rms_mm",
         "fell",
         "distance_m",
         "speed_m_s",
@@ -289,7 +300,7 @@ def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
         "energy_j",
         "charge_a_s",
         "thesis_F_eR_F_eL_mm",
-        "model_torque_over_limit",
+        "servo_torque_over_limit",
     ]
 
     def fmt(v: object) -> str:

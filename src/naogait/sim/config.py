@@ -35,6 +35,11 @@ class SimConfig:
         fall_height: ... or the torso origin drops below this fraction of its start height.
         fsr_max: upper end of the FSR range [N] (readings are clipped and flagged).
         servo: servo parameters of the model.
+        feedforward: add the model's inverse-dynamics torques of the planned motion to the
+            servo commands (:mod:`naogait.sim.feedforward`); False: pure PD servos.
+        freeze_still_joints: weld the arm and head joints whose target never moves at that
+            angle (rigid, as infinitely stiff servos would hold them; their torque and current
+            are the feedforward's); a quarter less work per physics step.
         motor_constants: per group (torque constant [N m/A], efficiency, no-load current [A]).
     """
 
@@ -46,6 +51,8 @@ class SimConfig:
     fall_height: float = 0.6
     fsr_max: float = 25.0
     servo: ServoParams = field(default_factory=ServoParams)
+    feedforward: bool = True
+    freeze_still_joints: bool = True
     motor_constants: MappingProxyType[str, tuple[float, float, float]] = field(
         default_factory=lambda: MOTOR_CONSTANTS
     )

@@ -14,6 +14,8 @@ from naogait.sim.energy import Energy, energy_from_steps
 from naogait.sim.model import SimModel
 
 _FSR = tuple(c.FSR_NAMES["left"]) + tuple(c.FSR_NAMES["right"])
+#: sensor values before the actuator torques: 8 FSR zones, 3 frames x (position, quaternion)
+_N_POSE = 8 + 3 * 7
 
 
 @dataclass(frozen=True)
@@ -107,8 +109,12 @@ def build_result(
     sensors: np.ndarray,
     n_settle: int,
     state0: np.ndarray,
+    motor_ff: np.ndarray | None = None,
 ) -> SimResult:
-    """States (S, nstate) and sensors (S, nsensor) of every physics step -> SimResult."""
+    """States (S, nstate) and sensors (S, nsensor) of every physics step -> SimResult.
+
+    ``motor_ff`` (S, 23) [N m]: the feedforward torques of all motors at every step, which
+    are the torques of the model's frozen motors (zero velocity); required when it has any."""
     m = sim.model
     nq, nv = m.nq, m.nv
     qvel_all = states[:, 1 + nq : 1 + nq + nv]
@@ -141,17 +147,25 @@ def build_result(
     fallen = (tilt > cfg.fall_tilt) | (torso_pos[:, 2] < cfg.fall_height * z0)
     fell = bool(fallen.any())
     t_fall = float(t[np.argmax(fallen)]) if fell else -1.0
-    q = states[walk][:, 1 + sim.qpos_idx]
+    q = np.empty((len(walk), c.N_JOINTS))
+    q[:, sim.moving] = states[walk][:, 1 + sim.qpos_idx[sim.moving]]
+    for name, angle in sim.frozen:
+        q[:, c.JOINT_INDEX[name]] = angle
     start = np.asarray(state0[1:4])
     end = torso_pos[-1] if not fell else torso_pos[np.argmax(fallen)]
     duration = float(jt.t[-1] - jt.t[0])
     yaw = np.arctan2(R[:, 1, 0], R[:, 0, 0])
-    energy = energy_from_steps(
-        sensors[n_settle:, 29:52],
-        qvel_all[n_settle:][:, sim.qvel_idx[sim.ctrl_idx >= 0]],
-        cfg,
-        sub,
-    )
+    act = sim.actuated
+    n_steps = len(states) - n_settle
+    tau = np.empty((n_steps, len(c.MOTOR_NAMES)))
+    w = np.zeros_like(tau)
+    tau[:, act] = sensors[n_settle:, _N_POSE : _N_POSE + m.nu]
+    w[:, act] = qvel_all[n_settle:][:, sim.qvel_idx[sim.ctrl_idx >= 0]]
+    if not act.all():
+        if motor_ff is None:
+            raise ValueError("a model with frozen joints needs their feedforward torques")
+        tau[:, ~act] = motor_ff[n_settle:, ~act]
+    energy = energy_from_steps(tau, w, cfg, sub)
     return SimResult(
         t=t,
         fsr=fsr,
