@@ -8,9 +8,8 @@ import numpy as np
 import pytest
 
 from naogait.cli.main import main
-from naogait.dynamics import margin, zmp
+from naogait.dynamics import margin
 from naogait.dynamics.gait_dynamics import gait_dynamics
-from naogait.gait.loading import load_sharing
 from naogait.gait.presets import load_gait
 from naogait.gait.trajectory import PHASES, generate
 from naogait.kinematics.joints import gait_joints
@@ -31,22 +30,16 @@ def test_hull_of_two_soles_is_used_in_double_support() -> None:
     assert d[0] == pytest.approx(0.5, abs=1e-12)
 
 
-def test_split_double_support_preserves_the_total() -> None:
-    rng = np.random.default_rng(0)
-    p, ca, cb = rng.normal(size=(3, 50, 2))
-    old, new, lam = zmp.split_double_support(p, ca, cb, np.linspace(0, 1, 50))
-    assert lam[0] == 0 and lam[-1] == 1
-    assert (lam[:, None] * new + (1 - lam[:, None]) * old) == pytest.approx(p, abs=1e-12)
-
-
 def test_gait_dynamics_of_the_double_support_gait() -> None:
     traj = generate(load_gait("double-support")[0])
     jt = gait_joints(traj)
     d = gait_dynamics(traj, jt)
     assert np.abs(d.zmp - d.zmp_centroidal).max() < 1e-9
-    share = load_sharing(traj)
+    share = d.load[:, 0]
     assert np.all(share[traj.phase == PHASES.index("left")] == 1.0)
     assert np.all(share[traj.phase == PHASES.index("right")] == 0.0)
+    double = traj.phase == PHASES.index("double")
+    assert np.any((share[double] > 0.0) & (share[double] < 1.0))
     assert d.load.sum(axis=1) == pytest.approx(1.0)
     total = np.einsum("nf,nfi->ni", d.load, d.foot_zmp)
     assert total == pytest.approx(d.zmp, abs=1e-12)

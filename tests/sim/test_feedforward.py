@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from naogait.dynamics.gait_dynamics import gait_dynamics
+from naogait.dynamics.load_split import left_share
 from naogait.dynamics.newton_euler import inverse_dynamics
 from naogait.dynamics.zmp import zmp_from_wrench
 from naogait.gait.params import Staged
@@ -23,7 +24,7 @@ from naogait.sim.playback import simulate
 def _share(jt: JointTrajectory) -> np.ndarray:
     n = len(jt.t)
     rooted = inverse_dynamics(jt.q, jt.qd, jt.qdd, np.ones(n, bool))
-    return ff.left_share(jt, zmp_from_wrench(rooted.force, rooted.moment))
+    return left_share(jt.q, jt.support_left, zmp_from_wrench(rooted.force, rooted.moment))
 
 
 @pytest.fixture(scope="module")
@@ -40,12 +41,15 @@ def test_single_support_equals_the_model_torques(walk) -> None:
     share = _share(jt)
     single = (share == 0.0) | (share == 1.0)
     assert single.mean() > 0.5
-    d = gait_dynamics(traj, jt, sim.model.dof_armature[sim.qvel_idx])
-    expected = d.tau + sim.model.dof_damping[sim.qvel_idx] * jt.qd
+    rooted = inverse_dynamics(jt.q, jt.qd, jt.qdd, share == 1.0, None, sim.armature).tau
+    expected = rooted + sim.damping * jt.qd
     tau = ff.joint_feedforward(jt, sim)
     assert np.abs(tau[single] - expected[single]).max() < 1e-9
+    # and the model's gait dynamics uses the same split everywhere
+    d = gait_dynamics(traj, jt, sim.armature)
+    assert np.abs(tau - sim.damping * jt.qd - d.tau).max() < 1e-12
     motors = ff.motor_feedforward(jt, sim)
-    lhyp = list(np.flatnonzero(sim.ctrl_idx >= 0)).index(c.JOINT_INDEX["LHipYawPitch"])
+    lhyp = c.MOTOR_NAMES.index("LHipYawPitch")
     both = tau[:, c.JOINT_INDEX["LHipYawPitch"]] + tau[:, c.JOINT_INDEX["RHipYawPitch"]]
     assert np.array_equal(motors[:, lhyp], both)
 

@@ -8,9 +8,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from naogait.dynamics import margin, zmp
+from naogait.dynamics.load_split import split_torques
 from naogait.dynamics.newton_euler import inverse_dynamics
-from naogait.gait.loading import load_sharing
-from naogait.gait.trajectory import GaitTrajectory
+from naogait.gait.trajectory import PHASES, GaitTrajectory
 from naogait.kinematics.joints import JointTrajectory
 from naogait.model.inertial import TOTAL_MASS
 
@@ -20,13 +20,15 @@ class GaitDynamics:
     """Model dynamics of a walk (N samples).
 
     Attributes:
-        t: times [s]. tau: joint torques [N m] (N, 24). force/moment: ground wrench on the
-        support foot, world frame, moment about the world origin [N, N m] (N, 3).
+        t: times [s]. tau: joint torques [N m] (N, 24), with the ground wrench split between
+        the feet by the ZMP (:mod:`naogait.dynamics.load_split`). force/moment: total
+        ground wrench, world frame, moment about the world origin [N, N m] (N, 3).
         zmp: ZMP from the ground wrench [m] (N, 2); zmp_centroidal: the same from the momenta.
         foot_zmp: per-foot centre of pressure [m] (N, 2, 2) (index 0 left, 1 right);
-        load: share of the weight on each foot (N, 2) (0 for a foot in the air, whose foot_zmp
-        is then its sole centroid). margin: signed distance of the ZMP to the support polygon
-        boundary [m] (N,), positive inside. com: centre of mass [m] (N, 3).
+        load: share of the ground wrench on each foot (N, 2), the same split (0 for an
+        unloaded foot, whose foot_zmp is then its sole centroid). margin: signed distance
+        of the ZMP to the support polygon boundary [m] (N,), positive inside (the standing
+        sole, or the hull of both soles when both are down). com: centre of mass [m] (N, 3).
     """
 
     t: np.ndarray
@@ -51,7 +53,7 @@ def gait_dynamics(
     res = inverse_dynamics(jt.q, jt.qd, jt.qdd, sl, T_support, armature)
     p = zmp.zmp_from_wrench(res.force, res.moment)
     pc = zmp.zmp_centroidal(res.com, res.com_acc, res.hdot, TOTAL_MASS)
-    share = load_sharing(traj)
+    tau, share = split_torques(jt.q, jt.qd, jt.qdd, sl, armature)
     centres = np.stack(
         [
             margin.sole_centroid(T_sole["left"], "left"),
@@ -65,18 +67,19 @@ def gait_dynamics(
     foot_zmp = np.where(load[..., None] > 0.0, centres + d[:, None], centres)
     corners_l = margin.sole_corners(T_sole["left"], "left")
     corners_r = margin.sole_corners(T_sole["right"], "right")
+    # the support polygon: the standing sole, or the hull of both soles when both are down
     polygon = np.where(
-        (share >= 1.0)[:, None, None],
+        (traj.phase == PHASES.index("left"))[:, None, None],
         np.concatenate([corners_l, corners_l], 1),
         np.where(
-            (share <= 0.0)[:, None, None],
+            (traj.phase == PHASES.index("right"))[:, None, None],
             np.concatenate([corners_r, corners_r], 1),
             np.concatenate([corners_l, corners_r], 1),
         ),
     )
     return GaitDynamics(
         traj.t,
-        res.tau,
+        tau,
         res.force,
         res.moment,
         p,

@@ -1,5 +1,5 @@
 """Zero-moment point: from the ground wrench (the thesis's (3.135)-(3.136), corrected) and from
-the centroidal dynamics; its split between the feet in double support.
+the centroidal dynamics (its split between the feet: :mod:`naogait.dynamics.load_split`).
 
 Floor: the plane z = 0 of the world frame. All positions [m], forces [N], moments [N m].
 """
@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from naogait.gait import profiles
 from naogait.model import constants as c
 
 
@@ -42,22 +41,3 @@ def zmp_centroidal(
     x = com[:, 0] - (com[:, 2] * F[:, 0] + hdot[:, 1]) / F[:, 2]
     y = com[:, 1] - (com[:, 2] * F[:, 1] - hdot[:, 0]) / F[:, 2]
     return np.stack([x, y], axis=1)
-
-
-def split_double_support(
-    zmp: np.ndarray, centre_old: np.ndarray, centre_new: np.ndarray, phase: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Share the total ZMP between the feet during a double support (naogait's rule).
-
-    The load moves from the foot that is about to lift (``old``) to the new support foot
-    along the cycloid: the new foot carries ``lam = c(phase)`` of the weight, phase in [0, 1]
-    over the double support. Both feet's centres of pressure are offset from their sole
-    centroids by the same vector d, chosen so that the load-weighted mean is the total ZMP:
-    ``p_new = centre_new + d``, ``p_old = centre_old + d``,
-    ``d = zmp - (lam centre_new + (1 - lam) centre_old)``.
-
-    Returns (p_old, p_new, lam), shapes (N, 2), (N, 2), (N,).
-    """
-    lam = profiles.cycloid(phase)[0]
-    d = zmp - (lam[:, None] * centre_new + (1.0 - lam[:, None]) * centre_old)
-    return centre_old + d, centre_new + d, lam

@@ -1,0 +1,82 @@
+"""How the ground wrench is split between the feet, and the joint torques of that split.
+
+With one foot down it carries everything. With both down the split is statically
+indeterminate; naogait sets it by the ZMP ``p`` (the same for any split): each foot takes a
+share inversely proportional to the distance from ``p`` to its sole rectangle,
+``share_left = d_right / (d_left + d_right)`` — all of it for the foot under the ZMP, 1/2
+each when the ZMP is under both or neither (docs/dynamics.md). The split is continuous as a
+foot lands or lifts (the ZMP is then inside the support sole), and never loads a foot the
+ZMP does not need.
+
+Inverse dynamics is linear in the contact wrenches, so
+``share * tau(rooted at left) + (1 - share) * tau(rooted at right)`` is the torque with the
+left foot carrying ``share`` of the total ground wrench.
+"""
+
+from __future__ import annotations
+
+from typing import Final
+
+import numpy as np
+
+from naogait.dynamics.newton_euler import inverse_dynamics
+from naogait.dynamics.zmp import zmp_from_wrench
+from naogait.model import constants as c
+from naogait.model import fk
+
+#: A sole this close to the support sole's plane [m] is down and may carry load.
+DOWN_HEIGHT: Final = 5e-4
+
+
+def rect_distance(p: np.ndarray, side: c.Side) -> np.ndarray:
+    """Distance [m] from points p (N, 2) in a sole frame to that sole's rectangle (0 inside)."""
+    x0, x1, y0, y1 = c.SOLE_RECT_LEFT
+    if side == "right":
+        y0, y1 = -y1, -y0
+    zero = np.zeros(len(p))
+    dx = np.maximum.reduce([x0 - p[:, 0], zero, p[:, 0] - x1])
+    dy = np.maximum.reduce([y0 - p[:, 1], zero, p[:, 1] - y1])
+    return np.hypot(dx, dy)
+
+
+def left_share(q: np.ndarray, support_left: np.ndarray, zmp_left: np.ndarray) -> np.ndarray:
+    """Share of the ground wrench on the left foot, in [0, 1], (N,).
+
+    Args:
+        q: NAOqi joint angles [rad] (N, 24), soles parallel to the floor.
+        support_left: (N,) True where the left foot supports (it is down).
+        zmp_left: the ZMP [m] (N, 2) in the left sole frame.
+    """
+    T_left_right = fk.leg_fk(q, "left").T_sole_swing
+    both = np.abs(T_left_right[:, 2, 3]) < DOWN_HEIGHT
+    d_left = rect_distance(zmp_left, "left")
+    rel = zmp_left - T_left_right[:, :2, 3]
+    p_right = np.einsum("nji,nj->ni", T_left_right[:, :2, :2], rel)  # R^T (p - o)
+    d_right = rect_distance(p_right, "right")
+    total = d_left + d_right
+    split = np.where(total > 0.0, d_right / np.where(total > 0.0, total, 1.0), 0.5)
+    return np.where(both, split, np.asarray(support_left, dtype=float))
+
+
+def split_torques(
+    q: np.ndarray,
+    qd: np.ndarray,
+    qdd: np.ndarray,
+    support_left: np.ndarray,
+    armature: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Joint torques [N m] (N, 24) with the ground wrench split as above, and the left share
+    (N,). ``armature`` (24,) [kg m^2] adds the reflected rotor inertias."""
+    n = len(q)
+    # The root sole is the world frame: a flat sole's pose moves only the moment reference,
+    # not the joint torques.
+    rooted_left = inverse_dynamics(q, qd, qdd, np.ones(n, bool), None, armature)
+    share = left_share(q, support_left, zmp_from_wrench(rooted_left.force, rooted_left.moment))
+    tau = share[:, None] * rooted_left.tau
+    right = np.flatnonzero(share < 1.0)
+    if len(right):
+        rooted_right = inverse_dynamics(
+            q[right], qd[right], qdd[right], np.zeros(len(right), bool), None, armature
+        )
+        tau[right] += (1.0 - share[right, None]) * rooted_right.tau
+    return tau, share
