@@ -24,7 +24,7 @@ def test_analyze_reproduces_the_simulated_indices(
     """A recording written from the simulation (FSR values, joint positions, currents) gives
     back the simulation's FSR-ZMP delta_w* (tolerance 15 %, measured 6-11 %: the recording
     rebuilds the soles from the joint angles as if the support foot were flat and finds the
-    steps from those poses, while the simulated soles rock on their edges)."""
+    steps from those poses, while the simulated soles tilt a little)."""
     traj = generate(load_gait("aldebaran")[0].replace(ns=9))
     r = simulate(gait_joints(traj))
     motors = list(r.energy.motors)
