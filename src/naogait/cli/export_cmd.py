@@ -63,9 +63,11 @@ def run_export(args: argparse.Namespace) -> int:
     _, jt, name = joints_for(args.gait, args.rate, args.arm_swing)
     fell_at = None
     if not args.no_sim_check:
+        from naogait.sim.config import SimConfig
         from naogait.sim.playback import simulate
 
-        r = simulate(jt)
+        # the robot receives joint angles only: check with pure PD servos, no feedforward
+        r = simulate(jt, SimConfig(feedforward=False))
         fell_at = r.t_fall if r.fell else None
     problems = safety.check(jt, args.transition, fell_at=fell_at)
     for v in problems:
