@@ -47,7 +47,10 @@ def left_share(q: np.ndarray, support_left: np.ndarray, zmp_left: np.ndarray) ->
         support_left: (N,) True where the left foot supports (it is down).
         zmp_left: the ZMP [m] (N, 2) in the left sole frame.
     """
-    T_left_right = fk.leg_fk(q, "left").T_sole_swing
+    return _share(fk.leg_fk(q, "left").T_sole_swing, support_left, zmp_left)
+
+
+def _share(T_left_right: np.ndarray, support_left: np.ndarray, zmp_left: np.ndarray) -> np.ndarray:
     both = np.abs(T_left_right[:, 2, 3]) < DOWN_HEIGHT
     d_left = rect_distance(zmp_left, "left")
     rel = zmp_left - T_left_right[:, :2, 3]
@@ -67,16 +70,22 @@ def split_torques(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Joint torques [N m] (N, 24) with the ground wrench split as above, and the left share
     (N,). ``armature`` (24,) [kg m^2] adds the reflected rotor inertias."""
-    n = len(q)
-    # The root sole is the world frame: a flat sole's pose moves only the moment reference,
-    # not the joint torques.
-    rooted_left = inverse_dynamics(q, qd, qdd, np.ones(n, bool), None, armature)
-    share = left_share(q, support_left, zmp_from_wrench(rooted_left.force, rooted_left.moment))
-    tau = share[:, None] * rooted_left.tau
-    right = np.flatnonzero(share < 1.0)
-    if len(right):
-        rooted_right = inverse_dynamics(
-            q[right], qd[right], qdd[right], np.zeros(len(right), bool), None, armature
-        )
-        tau[right] += (1.0 - share[right, None]) * rooted_right.tau
+    sl = np.asarray(support_left, dtype=bool)
+    # Rooted at the support foot, whose sole is the world frame: a flat sole's pose moves only
+    # the moment reference, not the joint torques.
+    rooted = inverse_dynamics(q, qd, qdd, sl, None, armature)
+    T_left_right = fk.leg_fk(q, "left").T_sole_swing
+    p = zmp_from_wrench(rooted.force, rooted.moment)  # in the support sole frame
+    p_left = np.where(
+        sl[:, None],
+        p,
+        np.einsum("nij,nj->ni", T_left_right[:, :2, :2], p) + T_left_right[:, :2, 3],
+    )
+    share = _share(T_left_right, sl, p_left)
+    own = np.where(sl, share, 1.0 - share)  # the support foot's share
+    tau = own[:, None] * rooted.tau
+    both = np.flatnonzero(own < 1.0)
+    if len(both):
+        other = inverse_dynamics(q[both], qd[both], qdd[both], ~sl[both], None, armature)
+        tau[both] += (1.0 - own[both, None]) * other.tau
     return tau, share

@@ -81,15 +81,15 @@ def _rot(quat: np.ndarray) -> np.ndarray:
     )
 
 
-def _points_world(pos: np.ndarray, quat: np.ndarray, local: np.ndarray) -> np.ndarray:
-    """Sole-frame points (K, 2) -> world xy (M, K, 2)."""
-    pts = np.c_[local, np.zeros(len(local))]
-    return (pos[:, None, :] + np.einsum("mij,kj->mki", _rot(quat), pts))[..., :2]
+def _points_world(pos: np.ndarray, R: np.ndarray, local: np.ndarray) -> np.ndarray:
+    """Sole-frame points (K, 2) on the sole plane -> world xy (M, K, 2), for sole origins
+    ``pos`` (M, 3) and orientations ``R`` (M, 3, 3)."""
+    return pos[:, None, :2] + np.swapaxes(R[:, :2, :2] @ local.T, 1, 2)
 
 
 def _cop(forces: np.ndarray, points: np.ndarray, fallback: np.ndarray) -> np.ndarray:
     total = forces.sum(axis=1, keepdims=True)
-    cop = np.einsum("mk,mki->mi", forces, points) / np.maximum(total, 1e-12)
+    cop = (forces[:, :, None] * points).sum(axis=1) / np.maximum(total, 1e-12)
     return np.where(total > 1e-9, cop, fallback)
 
 
@@ -130,12 +130,13 @@ def build_result(
     sides: tuple[c.Side, c.Side] = ("left", "right")
     for k, side in enumerate(sides):
         pos, quat = sole[side]
-        corners = _points_world(pos, quat, _corners(side))
+        R_sole = _rot(quat)
+        corners = _points_world(pos, R_sole, _corners(side))
         centre = corners.mean(axis=1)
         zone = fsr_raw[:, 4 * k : 4 * k + 4]
         cop.append(_cop(zone, corners, centre))
         load.append(zone.sum(axis=1))
-        pts = _points_world(pos, quat, np.array([c.FSR_POSITIONS[n] for n in c.FSR_NAMES[side]]))
+        pts = _points_world(pos, R_sole, np.array([c.FSR_POSITIONS[n] for n in c.FSR_NAMES[side]]))
         fsr_pts.append(pts)
         cop_fsr.append(_cop(fsr[:, 4 * k : 4 * k + 4], pts, centre))
     cop_a, load_a = np.stack(cop, axis=1), np.stack(load, axis=1)
