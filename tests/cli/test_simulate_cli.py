@@ -1,0 +1,47 @@
+"""``naogait simulate``: summary, files, the feedforward switch, viewer/video fallbacks."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from naogait.cli.main import main
+
+
+def test_simulate_writes_summary_series_and_figure(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    assert main(["simulate", "aldebaran", "--out", str(tmp_path), "--json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info["feedforward"] is True and info["fell"] is False
+    assert info["distance_m"] > 0.95
+    # the simulated walk follows its planned ZMP (measured 4.8 mm RMS)
+    assert info["zmp_contact_vs_model_rms_m"] < 0.01
+    assert json.loads((tmp_path / "summary.json").read_text()) == info
+    series = np.load(tmp_path / "series.npz")
+    assert series["zmp_contact"].shape == (info["samples"], 2)
+    assert np.isfinite(series["current"]).all()
+    assert (tmp_path / "sim.png").stat().st_size > 10_000
+
+
+def test_no_feedforward_plays_pure_pd_servos(capsys: pytest.CaptureFixture[str]) -> None:
+    """Without the feedforward the servos sag and the walk departs from its plan (measured
+    52 mm RMS for the Aldebaran gait)."""
+    assert main(["simulate", "aldebaran", "--no-feedforward", "--json"]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info["feedforward"] is False
+    assert info["zmp_contact_vs_model_rms_m"] > 0.02
+
+
+def test_text_output_and_display_fallbacks(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    assert main(["simulate", "oscillating", "--view"]) == 0
+    out = capsys.readouterr().out
+    assert "--view needs a display" in out
+    assert "oscillating: walked without falling" in out and "mm RMS" in out
