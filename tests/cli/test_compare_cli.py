@@ -22,7 +22,7 @@ def test_compare_default_gaits(capsys: pytest.CaptureFixture[str], tmp_path: Pat
     model = {g: r["delta_w_model_R_mm"] + r["delta_w_model_L_mm"] for g, r in rows.items()}
     assert model["aldebaran"] > model["double-support"] > model["optimized"]
     # ... and, since the servos get the planned torques, the simulation's too (measured
-    # 45.9, 39.9, 38.8 mm), each walk within 10 mm RMS of its planned ZMP (measured 5.2-5.8)
+    # means 45.7, 39.0, 38.7 mm), each within 10 mm RMS of its planned ZMP (measured 4.3-5.5)
     sim = {g: r["delta_w_sim_R_mm"] + r["delta_w_sim_L_mm"] for g, r in rows.items()}
     assert sim["aldebaran"] > sim["double-support"] > sim["optimized"]
     for r in rows.values():

@@ -18,7 +18,7 @@ def test_simulate_writes_summary_series_and_figure(
     info = json.loads(capsys.readouterr().out)
     assert info["feedforward"] is True and info["fell"] is False
     assert info["distance_m"] > 0.95
-    # the simulated walk follows its planned ZMP (measured 4.8 mm RMS)
+    # the simulated walk follows its planned ZMP (measured 4.6 mm RMS)
     assert info["zmp_contact_vs_model_rms_m"] < 0.01
     assert json.loads((tmp_path / "summary.json").read_text()) == info
     series = np.load(tmp_path / "series.npz")

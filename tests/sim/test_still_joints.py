@@ -53,7 +53,7 @@ def test_only_still_joints_are_frozen() -> None:
 
 def test_welding_does_not_change_the_walk() -> None:
     """Aldebaran gait, welded vs full model: distance within 5 mm (measured 0.09 mm), contact
-    delta_w* within 1 mm (measured 0.08 mm); the welded arms' charge, from their holding
+    delta_w* within 1 mm (measured 0.05 mm); the welded arms' charge, from their holding
     torque, is the servo-held arms' within 2 % (measured 0.1 %)."""
     jt = gait_joints(traj := generate(load_gait("aldebaran")[0].replace(ns=9)))
     welded, full = (
