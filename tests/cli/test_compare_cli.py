@@ -44,3 +44,14 @@ def test_over_limit_names_the_saturating_motors() -> None:
     found = over_limit(gait_joints(generate(load_gait("oscillating")[0])))
     assert any(f.startswith("LAnkleRoll ") and f.endswith("/3.35 N m") for f in found)
     assert over_limit(gait_joints(generate(load_gait("aldebaran")[0]))) == []
+
+
+def test_compare_without_feedforward(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    """Pure PD servos sag: the simulated walks depart from their plan by tens of mm
+    (measured 52-112 mm RMS) and the report says why the ordering is lost."""
+    argv = ["compare", "aldebaran", "double-support", "--no-feedforward", "--json"]
+    assert main([*argv, "--out", str(tmp_path)]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert all(r["feedforward"] is False for r in info["rows"])
+    assert all(r["zmp_sim_vs_model_rms_mm"] > 20.0 for r in info["rows"])
+    assert "without the torque feedforward" in info["explanation"]

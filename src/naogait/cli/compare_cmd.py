@@ -8,6 +8,7 @@ from pathlib import Path
 from naogait.cli.common import to_json
 from naogait.files import write_atomic
 from naogait.report.compare import explanation, html_report, run_gaits, table
+from naogait.sim.config import SimConfig
 
 DEFAULT_GAITS = ("aldebaran", "double-support", "optimized")
 
@@ -23,6 +24,11 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.add_argument("--out", default="report", help="report directory (default report/)")
     p.add_argument("--threads", type=int, default=2, help="parallel simulations")
     p.add_argument("--json", action="store_true", help="print the table as JSON")
+    p.add_argument(
+        "--no-feedforward",
+        action="store_true",
+        help="simulate with pure PD servos, without the torque feedforward (docs/simulation.md)",
+    )
     p.set_defaults(run=run)
 
 
@@ -47,8 +53,10 @@ def print_table(rows: list[dict[str, object]]) -> None:
         )
 
 
-def compare(gaits: list[str], out: str, threads: int) -> list[dict[str, object]]:
-    runs = run_gaits(gaits, threads)
+def compare(
+    gaits: list[str], out: str, threads: int, feedforward: bool = True
+) -> list[dict[str, object]]:
+    runs = run_gaits(gaits, threads, SimConfig(feedforward=feedforward))
     rows = table(runs)
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
@@ -58,7 +66,7 @@ def compare(gaits: list[str], out: str, threads: int) -> list[dict[str, object]]
 
 
 def run(args: argparse.Namespace) -> int:
-    rows = compare(args.gaits, args.out, args.threads)
+    rows = compare(args.gaits, args.out, args.threads, not args.no_feedforward)
     if args.json:
         print(to_json({"rows": rows, "explanation": explanation(rows)}))
         return 0

@@ -15,6 +15,7 @@ from naogait.gait.trajectory import GaitTrajectory, generate
 from naogait.kinematics.joints import JointTrajectory, gait_joints
 from naogait.model import constants as c
 from naogait.report.figures import new_figure, png_bytes
+from naogait.sim.config import SimConfig
 from naogait.sim.feedforward import motor_feedforward
 from naogait.sim.model import sim_model
 from naogait.sim.playback import simulate_batch
@@ -44,8 +45,8 @@ class GaitRun:
     fsr: StabilityReport
 
 
-def run_gaits(specs: list[str], threads: int = 2) -> list[GaitRun]:
-    """Generate, solve, analyse and simulate (in parallel) every gait."""
+def run_gaits(specs: list[str], threads: int = 2, cfg: SimConfig | None = None) -> list[GaitRun]:
+    """Generate, solve, analyse and simulate (in parallel, with ``cfg``) every gait."""
     prepared = []
     for spec in specs:
         params, meta = load_gait(spec)
@@ -53,7 +54,7 @@ def run_gaits(specs: list[str], threads: int = 2) -> list[GaitRun]:
         feasibility.check(traj)
         jt = gait_joints(traj)
         prepared.append((meta.get("name", spec), meta.get("description", ""), traj, jt))
-    sims = simulate_batch([p[3] for p in prepared], threads=threads)
+    sims = simulate_batch([p[3] for p in prepared], cfg, threads=threads)
     out = []
     for (name, desc, traj, jt), r in zip(prepared, sims, strict=True):
         d = gait_dynamics(traj, jt)
@@ -106,6 +107,7 @@ def table(runs: list[GaitRun]) -> list[dict[str, object]]:
                 "zmp_sim_vs_model_rms_mm": zmp_rms_from_model(r, g.dynamics) * 1e3,
                 "zmp_margin_model_min_mm": float(g.dynamics.margin.min() * 1e3),
                 "servo_torque_over_limit": over_limit(g.joints),
+                "feedforward": r.feedforward,
                 "fell": r.fell,
                 "fall_time_s": r.t_fall if r.fell else None,
                 "distance_m": r.distance,
@@ -259,10 +261,16 @@ def explanation(rows: list[dict[str, object]]) -> str:
                 if [n for n in sim_order if n in thesis] == thesis
                 else "The simulated indices do not; the column zmp_sim_vs_model_rms_mm shows "
                 "how far each simulated walk departs from its planned ZMP (a few mm when the "
-                "servos deliver the planned torques; tens of mm when joints saturate). "
-                "Neither the gaits nor the physics were tuned to change this "
+                "servos deliver the planned torques; tens of mm when joints saturate or the "
+                "servos sag). Neither the gaits nor the physics were tuned to change this "
                 "(docs/simulation.md)."
             )
+        )
+    if not all(r["feedforward"] for r in rows):
+        parts.append(
+            "These walks were simulated with pure PD servos, without the torque feedforward: "
+            "the servos sag under load (tau / kp), so each swing foot lands early and tilted "
+            "and the walks depart from their plans (zmp_sim_vs_model_rms_mm)."
         )
     over = [
         f"{r['gait']} ({', '.join(str(x) for x in r['servo_torque_over_limit'])})"  # type: ignore[attr-defined]
@@ -292,6 +300,7 @@ def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
         "delta_w_fsr_R_mm",
         "delta_w_fsr_L_mm",
         "zmp_sim_vs_model_rms_mm",
+        "feedforward",
         "fell",
         "distance_m",
         "speed_m_s",

@@ -42,6 +42,7 @@ class SimResult:
             lateral_deviation: final sideways offset of the torso from the straight path [m];
             max_lateral_deviation [m]; heading_error: final yaw [rad].
         energy: per-joint mechanical energy, torque squared integral, estimated current.
+        feedforward: whether the servos got the model's torque feedforward.
     """
 
     t: np.ndarray
@@ -66,6 +67,7 @@ class SimResult:
     max_lateral_deviation: float
     heading_error: float
     energy: Energy
+    feedforward: bool
 
 
 def _rot(quat: np.ndarray) -> np.ndarray:
@@ -190,6 +192,7 @@ def build_result(
         max_lateral_deviation=float(np.abs(torso_pos[:, 1] - start[1]).max()),
         heading_error=float(yaw[-1]),
         energy=energy,
+        feedforward=cfg.feedforward,
     )
 
 
