@@ -93,3 +93,26 @@ def test_every_verb_reports_user_errors_in_one_line(
 ) -> None:
     code, _, err = _run(capsys, *argv)
     assert code == 2 and err.count("\n") == 1 and needle in err and "Traceback" not in err
+
+
+def test_console_script_reports_a_broken_environment_in_one_line() -> None:
+    """An invalid MUJOCO_GL makes ``import mujoco`` fail: the console script says so in one
+    line on stderr and exits 2, without a traceback."""
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, MUJOCO_GL="no-such-backend")
+    code = "from naogait.cli.entry import entry; entry()"
+    run = subprocess.run(
+        [sys.executable, "-c", code, "gait", "aldebaran"],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert run.returncode == 2
+    assert run.stdout == ""
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and "MUJOCO_GL=no-such-backend" in lines[0]
+    assert "Traceback" not in run.stderr

@@ -1,4 +1,5 @@
-"""The ``naogait`` command line: ``main(argv)`` is testable, ``entry()`` is the console script.
+"""The ``naogait`` command line: ``main(argv)`` is testable; the console script is
+:func:`naogait.cli.entry.entry`.
 
 User errors (bad arguments, unknown joints, out-of-range values, unwritable outputs) print one
 line ``naogait: error: ...`` on stderr and exit with code 2, never a traceback.
@@ -6,7 +7,6 @@ line ``naogait: error: ...`` on stderr and exit with code 2, never a traceback.
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Sequence
 
 from naogait import __version__
@@ -66,8 +66,3 @@ def main(argv: Sequence[str] | None = None) -> int:
         return fail(str(exc))
     except OSError as exc:
         return fail(f"{exc.strerror or exc}: {exc.filename}" if exc.filename else str(exc))
-
-
-def entry() -> None:
-    """Console-script entry point."""
-    sys.exit(main())
