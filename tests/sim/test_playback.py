@@ -135,3 +135,36 @@ def test_current_log_figures(tmp_path, capsys) -> None:
     info = json.loads(capsys.readouterr().out)
     assert info["total_charge_a_s"] == pytest.approx(12 * 0.5 * 2.0, rel=0.01)
     assert len(info["charge_per_step_a_s"]) == 4 and (tmp_path / "c.png").exists()
+
+
+@pytest.mark.slow
+def test_slowed_gaits_follow_the_model_over_a_grid() -> None:
+    """27 slowed double-support gaits (durations x 3, 4, 6; sway +-35, 40, 50 mm; steps 30,
+    50, 70 mm): none falls and every simulated contact ZMP follows the model ZMP within 5 mm
+    RMS, unfiltered (measured 1.1-2.6 mm, less the slower the walk)."""
+    import itertools
+
+    from naogait.dynamics.gait_dynamics import gait_dynamics
+    from naogait.stability.evaluate import zmp_rms_from_model
+
+    base = load_gait("double-support")[0]
+    jobs = []
+    for k, sway, dx in itertools.product((3.0, 4.0, 6.0), (0.035, 0.04, 0.05), (0.03, 0.05, 0.07)):
+        p = base.replace(dy_p=Staged(sway, 2 * sway, sway), ns=5, dx_p=dx)
+        p = p.replace(
+            T1=p.T1 * k,
+            T2=p.T2 * k,
+            T3=p.T3 * k,
+            Td=p.Td * k,
+            T_before=p.T_before * k,
+            T_after=p.T_after * k,
+        )
+        traj = generate(p)
+        jobs.append((k, traj, gait_joints(traj)))
+    results = simulate_batch([jt for _, _, jt in jobs], threads=2)
+    worst = {3.0: 0.0, 4.0: 0.0, 6.0: 0.0}
+    for (k, traj, jt), r in zip(jobs, results, strict=True):
+        assert not r.fell
+        worst[k] = max(worst[k], zmp_rms_from_model(r, gait_dynamics(traj, jt)))
+    assert max(worst.values()) < 5e-3
+    assert worst[6.0] < worst[3.0]
