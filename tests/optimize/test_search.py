@@ -8,8 +8,10 @@ from pathlib import Path
 import pytest
 
 from naogait.cli.main import main
+from naogait.gait.params import Staged
 from naogait.gait.presets import load_gait
 from naogait.optimize.search import search
+from naogait.sim.config import SimConfig
 
 
 def test_search_resumes_from_its_results_file(tmp_path: Path) -> None:
@@ -21,6 +23,21 @@ def test_search_resumes_from_its_results_file(tmp_path: Path) -> None:
     again = search(base, ("dz_f",), [(18.0, 26.0)], budget=8, results=f, progress=lambda _: None)
     assert again.evaluations == 0  # every point read back, none simulated
     assert again.best.objective == first.best.objective
+    # another base gait or other simulation settings: nothing is reused (the file keeps all)
+    other = base.replace(dy_p=Staged(0.0225, 0.045, 0.0225))
+    moved = search(other, ("dz_f",), [(18.0, 26.0)], budget=8, results=f, progress=quiet)
+    assert moved.evaluations == first.evaluations
+    pd = search(base, ("dz_f",), [(18.0, 26.0)], 8, results=f, progress=quiet, cfg=PURE_PD)
+    assert pd.evaluations == first.evaluations
+    assert pd.best.objective != first.best.objective
+    assert len(f.read_text().splitlines()) == 3 * len(lines)
+
+
+def quiet(_: str) -> None:
+    """Progress sink."""
+
+
+PURE_PD = SimConfig(feedforward=False)
 
 
 def test_optimize_and_sensitivity_cli(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:

@@ -15,6 +15,7 @@ from naogait.optimize.objective import CANDIDATES
 from naogait.optimize.search import DEFAULT_BOUNDS, search
 from naogait.optimize.sensitivity import sensitivity
 from naogait.optimize.thesis_method import thesis_optimisation
+from naogait.sim.config import SimConfig
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -41,6 +42,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.add_argument("--threads", type=int, default=2, help="parallel simulations")
     p.add_argument("--out", default="optimize", help="output directory")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.add_argument("--no-feedforward", action="store_true", help="simulate with pure PD servos")
     p.set_defaults(run=run)
     s = sub.add_parser("sensitivity", help="rank the chapter-7 candidates by their effect")
     s.add_argument("--gait", default="double-support", help="base gait (preset or .toml)")
@@ -48,7 +50,12 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     s.add_argument("--plot", metavar="PNG", help="write the ranking figure")
     s.add_argument("--no-pairs", action="store_true", help="one at a time only")
     s.add_argument("--json", action="store_true", help="print the result as JSON")
+    s.add_argument("--no-feedforward", action="store_true", help="simulate with pure PD servos")
     s.set_defaults(run=run_sensitivity)
+
+
+def _sim_config(args: argparse.Namespace) -> SimConfig:
+    return SimConfig(feedforward=not args.no_feedforward)
 
 
 def _bounds(text: str, names: tuple[str, ...]) -> list[tuple[float, float]]:
@@ -80,7 +87,9 @@ def run(args: argparse.Namespace) -> int:
     if args.method == "paraboloid":
         if len(names) != 2:
             raise UsageError("--method paraboloid needs exactly two --params")
-        res = thesis_optimisation(base, (names[0], names[1]), threads=args.threads)
+        res = thesis_optimisation(
+            base, (names[0], names[1]), threads=args.threads, cfg=_sim_config(args)
+        )
         info: dict[str, object] = {
             "method": "paraboloid",
             "params": names,
@@ -95,7 +104,15 @@ def run(args: argparse.Namespace) -> int:
         best = res.optimum
     else:
         bounds = _bounds(args.bounds, names)
-        sr = search(base, names, bounds, args.budget, args.threads, out / "results.jsonl")
+        sr = search(
+            base,
+            names,
+            bounds,
+            args.budget,
+            args.threads,
+            out / "results.jsonl",
+            cfg=_sim_config(args),
+        )
         info = {
             "method": "de",
             "params": names,
@@ -120,7 +137,7 @@ def run(args: argparse.Namespace) -> int:
 
 def run_sensitivity(args: argparse.Namespace) -> int:
     base, _ = load_gait(args.gait)
-    res = sensitivity(base, threads=args.threads, pairs=not args.no_pairs)
+    res = sensitivity(base, threads=args.threads, pairs=not args.no_pairs, cfg=_sim_config(args))
     ranking = res.ranking()
     if args.plot:
         from naogait.report.figures import new_figure, save

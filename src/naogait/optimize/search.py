@@ -9,6 +9,7 @@ written as a TOML preset.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import sys
 from collections.abc import Callable, Sequence
@@ -21,6 +22,7 @@ from scipy.optimize import differential_evolution
 from naogait.errors import ParameterError
 from naogait.gait.params import GaitParams
 from naogait.optimize.objective import TUNABLE, Evaluation, evaluate, with_variable
+from naogait.sim.config import SimConfig
 
 #: Default bounds of the chapter-7 variables [mm or deg]; other parameters need --bounds.
 DEFAULT_BOUNDS = {
@@ -43,16 +45,31 @@ class SearchResult:
     evaluations: int
 
 
-class ResultsFile:
-    """JSON lines ``{"x": [...], "objective": ..., ...}``; a cache keyed by the rounded point."""
+#: Version of the simulation model; results files record it, so that evaluations made with
+#: an earlier model (servos, contacts) are not resumed.
+SIM_MODEL_VERSION = 2
 
-    def __init__(self, path: Path | None, names: Sequence[str]) -> None:
-        self.path, self.names = path, tuple(names)
+
+def context_of(base: GaitParams, cfg: SimConfig | None) -> str:
+    """What an evaluation depends on besides the point: the base gait, the simulation settings
+    and the simulation model's version (a short digest)."""
+    text = f"{SIM_MODEL_VERSION}|{base!r}|{cfg or SimConfig()!r}"
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+class ResultsFile:
+    """JSON lines ``{"x": [...], "objective": ..., ...}``; a cache keyed by the rounded point.
+
+    Records of other variables or of another ``context`` (base gait, simulation settings or
+    model version, :func:`context_of`) are kept in the file but not reused."""
+
+    def __init__(self, path: Path | None, names: Sequence[str], context: str = "") -> None:
+        self.path, self.names, self.context = path, tuple(names), context
         self.cache: dict[tuple[float, ...], Evaluation] = {}
         if path is not None and path.exists():
             for line in path.read_text().splitlines():
                 rec = json.loads(line)
-                if tuple(rec["names"]) == self.names:
+                if tuple(rec["names"]) == self.names and rec.get("context", "") == context:
                     self.cache[self.key(rec["x"])] = Evaluation(
                         rec["objective"],
                         rec["delta_w_right"],
@@ -73,6 +90,7 @@ class ResultsFile:
                     json.dumps(
                         {
                             "names": self.names,
+                            "context": self.context,
                             "x": [float(v) for v in x],
                             "objective": e.objective,
                             "delta_w_right": e.delta_w_right,
@@ -102,9 +120,11 @@ def search(
     results: Path | None = None,
     seed: int = 0,
     progress: Callable[[str], None] | None = None,
+    cfg: SimConfig | None = None,
 ) -> SearchResult:
     """Differential evolution over ``names`` within ``bounds`` (thesis units) using at most
-    ``budget`` simulated walks (populations of up to 5 x dims, each simulated as one batch)."""
+    ``budget`` simulated walks (populations of up to 5 x dims, each simulated as one batch,
+    with ``cfg``)."""
     for n in names:
         if n not in TUNABLE:
             raise ParameterError("params", n, f"valid parameters: {', '.join(TUNABLE)}")
@@ -117,14 +137,14 @@ def search(
             raise ParameterError(f"bounds[{n}]", (lo, hi), "needs low < high")
     if budget < 4:
         raise ParameterError("budget", budget, "must be at least 4 simulated walks")
-    store = ResultsFile(results, names)
+    store = ResultsFile(results, names, context_of(base, cfg))
     log = progress or (lambda msg: print(msg, file=sys.stderr))
     count = [0]
 
     def batch(X: np.ndarray) -> np.ndarray:
         X = np.atleast_2d(X.T)  # (S, dims)
         todo = [k for k, x in enumerate(X) if store.key(x) not in store.cache]
-        evals = evaluate([gait_at(base, names, X[k]) for k in todo], threads) if todo else []
+        evals = evaluate([gait_at(base, names, X[k]) for k in todo], threads, cfg) if todo else []
         for k, e in zip(todo, evals, strict=True):
             store.add(X[k], e)
         count[0] += len(todo)

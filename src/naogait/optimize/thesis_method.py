@@ -10,6 +10,7 @@ import numpy as np
 from naogait.gait.params import GaitParams
 from naogait.optimize.objective import Evaluation, evaluate, with_variable
 from naogait.optimize.paraboloid import TABLE_7_2, ParaboloidFit, fit
+from naogait.sim.config import SimConfig
 
 #: Default experiment points: the 7 (W1, W2) of Table 7.2 [mm].
 TABLE_7_2_POINTS = TABLE_7_2[:, :2].copy()
@@ -32,14 +33,16 @@ def thesis_optimisation(
     names: tuple[str, str] = ("dy_p", "dz_f"),
     points: np.ndarray = TABLE_7_2_POINTS,
     threads: int = 2,
+    cfg: SimConfig | None = None,
 ) -> ThesisOptimisation:
-    """Run the method of chapter 7 around ``base`` (default W1 = dy_p, W2 = dz_f)."""
+    """Run the method of chapter 7 around ``base`` (default W1 = dy_p, W2 = dz_f), simulating
+    with ``cfg`` (default :class:`SimConfig`)."""
     gaits = [with_variable(with_variable(base, names[0], w1), names[1], w2) for w1, w2 in points]
-    evals = evaluate(gaits, threads)
+    evals = evaluate(gaits, threads, cfg)
     F = np.array([e.objective for e in evals])
     fitted = fit(points, F)
     w1, w2 = fitted.optimum
     best = with_variable(with_variable(base, names[0], w1), names[1], w2)
     return ThesisOptimisation(
-        names, points, tuple(evals), fitted, best, evaluate([best], threads)[0]
+        names, points, tuple(evals), fitted, best, evaluate([best], threads, cfg)[0]
     )
