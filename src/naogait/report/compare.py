@@ -317,6 +317,10 @@ def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
             return f"{v:.3f}" if abs(v) < 10 else f"{v:.1f}"
         if isinstance(v, tuple):
             return " / ".join(f"{x:.1f}" for x in v)
+        if isinstance(v, list):
+            return html.escape("; ".join(str(x) for x in v)) if v else "none"
+        if v is None:
+            return "-"
         return html.escape(str(v))
 
     head = "".join(f"<th>{html.escape(c_)}</th>" for c_ in cols)
