@@ -7,7 +7,8 @@ from pathlib import Path
 
 from naogait.cli.common import to_json
 from naogait.files import write_atomic
-from naogait.report.compare import explanation, html_report, run_gaits, table
+from naogait.report.compare import explanation, run_gaits, table
+from naogait.report.compare_html import html_report
 from naogait.sim.config import SimConfig
 
 DEFAULT_GAITS = ("aldebaran", "double-support", "optimized")
