@@ -15,13 +15,8 @@ from hypothesis import Phase, given, settings
 
 from naogait.cli.joints_cmd import joints_csv
 from naogait.errors import NaogaitError, ParameterError
-from naogait.gait.identify import (
-    ObservedPoses,
-    identify_joints,
-    identify_poses,
-    poses_from_joints,
-    read_joints_csv,
-)
+from naogait.gait.identify import identify_joints, identify_poses
+from naogait.gait.observe import ObservedPoses, poses_from_joints, read_joints_csv
 from naogait.gait.params import ANGLE_FIELDS, LENGTH_FIELDS, GaitParams, Staged
 from naogait.gait.presets import load_gait
 from naogait.gait.trajectory import generate
@@ -101,7 +96,7 @@ def test_standing_still_is_not_a_walk() -> None:
 def test_sub_millimetre_lifts_are_not_steps() -> None:
     """A foot that rises 0.3 mm (joint tracking error, noise) is not a swing; a 5 mm lift of
     the same shape is one (MIN_LIFT = 1 mm)."""
-    from naogait.gait.identify import MIN_LIFT, _swings
+    from naogait.gait.observe import MIN_LIFT, find_swings
     from naogait.model import constants as c
 
     t = np.linspace(0.0, 1.0, 101)
@@ -112,7 +107,7 @@ def test_sub_millimetre_lifts_are_not_steps() -> None:
         lfoot = flat + np.outer(height * bump, [0.0, 0.0, 1.0])
         zeros = np.zeros((len(t), 3))
         obs = ObservedPoses(t, zeros, zeros, lfoot, zeros, flat, zeros)
-        found.append(len(_swings(obs, 1e-4)))
+        found.append(len(find_swings(obs, 1e-4)))
     assert found == [0, 1]
     assert MIN_LIFT == pytest.approx(1e-3)
 

@@ -9,8 +9,9 @@ import numpy as np
 from naogait.cli.common import to_json
 from naogait.cli.gait_cmd import params_table
 from naogait.files import write_atomic
-from naogait.gait.identify import LIFT_THRESHOLD, identify_joints, read_joints_csv
+from naogait.gait.identify import identify_joints
 from naogait.gait.io import dump_gait
+from naogait.gait.observe import LIFT_THRESHOLD, read_joints_csv
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:

@@ -15,7 +15,7 @@ import numpy as np
 
 from naogait.errors import ParameterError
 from naogait.export.naoqi import CURRENT_KEYS, FSR_KEYS, LEG_JOINTS, POSITION_KEYS
-from naogait.gait.identify import LIFT_THRESHOLD, ObservedPoses, _swings, poses_from_joints
+from naogait.gait.observe import LIFT_THRESHOLD, ObservedPoses, find_swings, poses_from_joints
 from naogait.gait.schedule import Schedule
 from naogait.gait.trajectory import rotation
 from naogait.model import constants as c
@@ -114,7 +114,7 @@ def analyze(
             for sw, a, b in zip(schedule.swing, schedule.t_lift, schedule.t_end, strict=True)
         )
     else:
-        swings = tuple(_swings(obs, lift_threshold))
+        swings = tuple(find_swings(obs, lift_threshold))
     if not swings:
         raise ParameterError("recording", "joints", "contains no step (no foot leaves the floor)")
     # a step's single support is its swing; the support foot is the other one
