@@ -45,3 +45,24 @@ def test_text_output_and_display_fallbacks(
     out = capsys.readouterr().out
     assert "--view needs a display" in out
     assert "oscillating: walked without falling" in out and "mm RMS" in out
+
+
+def test_summary_of_a_walk_that_falls_at_once_has_no_nan() -> None:
+    """A fall at the very first sample still leaves one sample to summarise."""
+    import dataclasses
+
+    from naogait.cli.common import to_json
+    from naogait.cli.simulate_cmd import summary
+    from naogait.dynamics.gait_dynamics import gait_dynamics
+    from naogait.gait.presets import load_gait
+    from naogait.gait.trajectory import generate
+    from naogait.kinematics.joints import gait_joints
+    from naogait.sim.playback import simulate
+
+    traj = generate(load_gait("elementary")[0])
+    jt = gait_joints(traj)
+    r = simulate(jt)
+    at_once = dataclasses.replace(r, fell=True, t_fall=float(r.t[0]))
+    text = to_json(summary(at_once, gait_dynamics(traj, jt)))
+    assert "NaN" not in text and "Infinity" not in text
+    assert json.loads(text)["fall_time_s"] == float(r.t[0])

@@ -43,7 +43,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
 def summary(r: SimResult, d: GaitDynamics | None = None) -> dict[str, object]:
     """The JSON summary of a simulated walk (SI units); with the model dynamics of the played
     gait, also the RMS distance of the simulated contact ZMP from the model ZMP."""
-    walk = r.t < r.t_fall if r.fell else np.ones(len(r.t), bool)
+    walk = r.t <= r.t_fall if r.fell else np.ones(len(r.t), bool)  # never empty
     extra: dict[str, object] = {}
     if d is not None:
         extra["zmp_contact_vs_model_rms_m"] = zmp_rms_from_model(r, d)

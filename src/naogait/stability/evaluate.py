@@ -39,6 +39,6 @@ def zmp_rms_from_model(r: SimResult, d: GaitDynamics) -> float:
     """RMS distance [m] of the simulated contact ZMP from the model ZMP (interpolated to the
     simulation's times) over the walk, up to a fall."""
     model = np.stack([np.interp(r.t, d.t, d.zmp[:, i]) for i in range(2)], axis=1)
-    walk = r.t < r.t_fall if r.fell else np.ones(len(r.t), bool)
+    walk = r.t <= r.t_fall if r.fell else np.ones(len(r.t), bool)  # never empty
     diff = r.zmp_contact[walk] - model[walk]
     return float(np.sqrt(np.mean(np.sum(diff**2, axis=1))))
