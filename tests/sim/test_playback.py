@@ -7,7 +7,7 @@ import pytest
 
 from naogait.dynamics.newton_euler import inverse_dynamics
 from naogait.dynamics.zmp import zmp_from_wrench
-from naogait.gait.params import Staged
+from naogait.gait.params import GaitParams, Staged
 from naogait.gait.presets import load_gait
 from naogait.gait.trajectory import generate
 from naogait.kinematics.joints import gait_joints
@@ -17,6 +17,12 @@ from naogait.sim.playback import simulate, simulate_batch
 from naogait.sim.result import _rot
 
 WEIGHT = TOTAL_MASS * c.GRAVITY
+
+
+def slowed(p: GaitParams, k: float) -> GaitParams:
+    """The gait with every duration multiplied by k."""
+    names = ("T1", "T2", "T3", "Td", "T_before", "T_after")
+    return p.replace(**{n: getattr(p, n) * k for n in names})
 
 
 @pytest.fixture(scope="module")
@@ -82,17 +88,8 @@ def test_slowed_gait_zmp_follows_the_model() -> None:
     from naogait.dynamics.gait_dynamics import gait_dynamics
     from naogait.sim.config import SimConfig
 
-    k = 4.0
     p = load_gait("double-support")[0].replace(dy_p=Staged(0.04, 0.08, 0.04), ns=5)
-    p = p.replace(
-        T1=p.T1 * k,
-        T2=p.T2 * k,
-        T3=p.T3 * k,
-        Td=p.Td * k,
-        T_before=p.T_before * k,
-        T_after=p.T_after * k,
-    )
-    traj = generate(p)
+    traj = generate(slowed(p, 4.0))
     jt = gait_joints(traj)
     d = gait_dynamics(traj, jt)
     rms = []
@@ -151,15 +148,7 @@ def test_slowed_gaits_follow_the_model_over_a_grid() -> None:
     jobs = []
     for k, sway, dx in itertools.product((3.0, 4.0, 6.0), (0.035, 0.04, 0.05), (0.03, 0.05, 0.07)):
         p = base.replace(dy_p=Staged(sway, 2 * sway, sway), ns=5, dx_p=dx)
-        p = p.replace(
-            T1=p.T1 * k,
-            T2=p.T2 * k,
-            T3=p.T3 * k,
-            Td=p.Td * k,
-            T_before=p.T_before * k,
-            T_after=p.T_after * k,
-        )
-        traj = generate(p)
+        traj = generate(slowed(p, k))
         jobs.append((k, traj, gait_joints(traj)))
     results = simulate_batch([jt for _, _, jt in jobs], threads=2)
     worst = {3.0: 0.0, 4.0: 0.0, 6.0: 0.0}
