@@ -1,4 +1,4 @@
-"""Shared CLI plumbing: one-line errors, JSON output, joint-angle arguments."""
+"""Shared CLI plumbing: one-line errors, JSON output, joint-angle and servo arguments."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ import numpy as np
 from naogait.errors import NaogaitError
 from naogait.model import constants as c
 from naogait.model.posture import from_dict, posture
+from naogait.sim.config import SimConfig
 
 
 class UsageError(NaogaitError):
@@ -82,3 +83,17 @@ def fail(message: str) -> int:
     """Print the one-line error and return exit code 2."""
     print(f"naogait: error: {message}", file=sys.stderr)
     return 2
+
+
+def add_servo_args(p: argparse.ArgumentParser) -> None:
+    """--no-feedforward: simulate with pure PD servos."""
+    p.add_argument(
+        "--no-feedforward",
+        action="store_true",
+        help="simulate with pure PD servos, without the torque feedforward (docs/simulation.md)",
+    )
+
+
+def sim_config(args: argparse.Namespace) -> SimConfig:
+    """The simulation settings the servo arguments ask for."""
+    return SimConfig(feedforward=not args.no_feedforward)

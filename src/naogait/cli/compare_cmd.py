@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from naogait.cli.common import to_json
+from naogait.cli.common import add_servo_args, sim_config, to_json
 from naogait.files import write_atomic
 from naogait.report.compare import explanation, run_gaits, table
 from naogait.report.compare_html import html_report
@@ -25,11 +25,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.add_argument("--out", default="report", help="report directory (default report/)")
     p.add_argument("--threads", type=int, default=2, help="parallel simulations")
     p.add_argument("--json", action="store_true", help="print the table as JSON")
-    p.add_argument(
-        "--no-feedforward",
-        action="store_true",
-        help="simulate with pure PD servos, without the torque feedforward (docs/simulation.md)",
-    )
+    add_servo_args(p)
     p.set_defaults(run=run)
 
 
@@ -55,9 +51,9 @@ def print_table(rows: list[dict[str, object]]) -> None:
 
 
 def compare(
-    gaits: list[str], out: str, threads: int, feedforward: bool = True
+    gaits: list[str], out: str, threads: int, cfg: SimConfig | None = None
 ) -> list[dict[str, object]]:
-    runs = run_gaits(gaits, threads, SimConfig(feedforward=feedforward))
+    runs = run_gaits(gaits, threads, cfg)
     rows = table(runs)
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
@@ -67,7 +63,7 @@ def compare(
 
 
 def run(args: argparse.Namespace) -> int:
-    rows = compare(args.gaits, args.out, args.threads, not args.no_feedforward)
+    rows = compare(args.gaits, args.out, args.threads, sim_config(args))
     if args.json:
         print(to_json({"rows": rows, "explanation": explanation(rows)}))
         return 0

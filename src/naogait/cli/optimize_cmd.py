@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from naogait.cli.common import UsageError, to_json
+from naogait.cli.common import UsageError, add_servo_args, sim_config, to_json
 from naogait.files import write_atomic
 from naogait.gait.io import dump_gait
 from naogait.gait.presets import load_gait
@@ -15,7 +15,6 @@ from naogait.optimize.objective import CANDIDATES
 from naogait.optimize.search import DEFAULT_BOUNDS, search
 from naogait.optimize.sensitivity import sensitivity
 from naogait.optimize.thesis_method import thesis_optimisation
-from naogait.sim.config import SimConfig
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -42,7 +41,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.add_argument("--threads", type=int, default=2, help="parallel simulations")
     p.add_argument("--out", default="optimize", help="output directory")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
-    p.add_argument("--no-feedforward", action="store_true", help="simulate with pure PD servos")
+    add_servo_args(p)
     p.set_defaults(run=run)
     s = sub.add_parser("sensitivity", help="rank the chapter-7 candidates by their effect")
     s.add_argument("--gait", default="double-support", help="base gait (preset or .toml)")
@@ -50,12 +49,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     s.add_argument("--plot", metavar="PNG", help="write the ranking figure")
     s.add_argument("--no-pairs", action="store_true", help="one at a time only")
     s.add_argument("--json", action="store_true", help="print the result as JSON")
-    s.add_argument("--no-feedforward", action="store_true", help="simulate with pure PD servos")
+    add_servo_args(s)
     s.set_defaults(run=run_sensitivity)
-
-
-def _sim_config(args: argparse.Namespace) -> SimConfig:
-    return SimConfig(feedforward=not args.no_feedforward)
 
 
 def _bounds(text: str, names: tuple[str, ...]) -> list[tuple[float, float]]:
@@ -88,7 +83,7 @@ def run(args: argparse.Namespace) -> int:
         if len(names) != 2:
             raise UsageError("--method paraboloid needs exactly two --params")
         res = thesis_optimisation(
-            base, (names[0], names[1]), threads=args.threads, cfg=_sim_config(args)
+            base, (names[0], names[1]), threads=args.threads, cfg=sim_config(args)
         )
         info: dict[str, object] = {
             "method": "paraboloid",
@@ -111,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
             args.budget,
             args.threads,
             out / "results.jsonl",
-            cfg=_sim_config(args),
+            cfg=sim_config(args),
         )
         info = {
             "method": "de",
@@ -137,7 +132,7 @@ def run(args: argparse.Namespace) -> int:
 
 def run_sensitivity(args: argparse.Namespace) -> int:
     base, _ = load_gait(args.gait)
-    res = sensitivity(base, threads=args.threads, pairs=not args.no_pairs, cfg=_sim_config(args))
+    res = sensitivity(base, threads=args.threads, pairs=not args.no_pairs, cfg=sim_config(args))
     ranking = res.ranking()
     if args.plot:
         from naogait.report.figures import new_figure, save

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from naogait.cli.common import to_json
+from naogait.cli.common import add_servo_args, sim_config, to_json
 from naogait.cli.joints_cmd import joints_for
 from naogait.dynamics.gait_dynamics import GaitDynamics, gait_dynamics
 from naogait.files import write_atomic, write_atomic_bytes
@@ -32,11 +32,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--view", action="store_true", help="open MuJoCo's viewer (needs a display)")
     p.add_argument("--video", metavar="MP4", help="render offscreen (needs an OpenGL backend)")
-    p.add_argument(
-        "--no-feedforward",
-        action="store_true",
-        help="pure PD servos, without the model's torque feedforward (docs/simulation.md)",
-    )
+    add_servo_args(p)
     p.set_defaults(run=run)
 
 
@@ -150,7 +146,7 @@ def video(jt: JointTrajectory, cfg: SimConfig, path: str) -> str:
 
 def run(args: argparse.Namespace) -> int:
     traj, jt, name = joints_for(args.gait, args.rate, 0.0)
-    cfg = SimConfig(feedforward=not args.no_feedforward)
+    cfg = sim_config(args)
     r = simulate(jt, cfg)
     d = gait_dynamics(traj, jt)
     info = {"gait": name, "feedforward": cfg.feedforward} | summary(r, d)
