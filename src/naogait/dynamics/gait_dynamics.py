@@ -9,7 +9,6 @@ import numpy as np
 
 from naogait.dynamics import margin, zmp
 from naogait.dynamics.load_split import split_torques
-from naogait.dynamics.newton_euler import inverse_dynamics
 from naogait.gait.trajectory import PHASES, GaitTrajectory
 from naogait.kinematics.joints import JointTrajectory
 from naogait.model.inertial import TOTAL_MASS
@@ -50,10 +49,9 @@ def gait_dynamics(
     T_sole = {side: traj.T_world_sole(side) for side in ("left", "right")}
     sl = jt.support_left
     T_support = np.where(sl[:, None, None], T_sole["left"], T_sole["right"])
-    res = inverse_dynamics(jt.q, jt.qd, jt.qdd, sl, T_support, armature)
+    tau, share, res = split_torques(jt.q, jt.qd, jt.qdd, sl, armature, T_support)
     p = zmp.zmp_from_wrench(res.force, res.moment)
     pc = zmp.zmp_centroidal(res.com, res.com_acc, res.hdot, TOTAL_MASS)
-    tau, share = split_torques(jt.q, jt.qd, jt.qdd, sl, armature)
     centres = np.stack(
         [
             margin.sole_centroid(T_sole["left"], "left"),

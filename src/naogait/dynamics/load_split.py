@@ -19,7 +19,7 @@ from typing import Final
 
 import numpy as np
 
-from naogait.dynamics.newton_euler import inverse_dynamics
+from naogait.dynamics.newton_euler import InverseDynamics, inverse_dynamics
 from naogait.dynamics.zmp import zmp_from_wrench
 from naogait.model import constants as c
 from naogait.model import fk
@@ -67,15 +67,24 @@ def split_torques(
     qdd: np.ndarray,
     support_left: np.ndarray,
     armature: np.ndarray | None = None,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Joint torques [N m] (N, 24) with the ground wrench split as above, and the left share
-    (N,). ``armature`` (24,) [kg m^2] adds the reflected rotor inertias."""
+    T_world_support: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray, InverseDynamics]:
+    """Joint torques [N m] (N, 24) with the ground wrench split as above, the left share
+    (N,), and the inverse dynamics rooted at the support foot (total ground wrench, COM...).
+
+    Args:
+        armature: (24,) reflected rotor inertias [kg m^2].
+        T_world_support: (N, 4, 4) world pose of the support sole, flat on the floor
+            (default: the support sole is the world frame). It moves only the moment
+            reference of the results, not the joint torques.
+    """
     sl = np.asarray(support_left, dtype=bool)
-    # Rooted at the support foot, whose sole is the world frame: a flat sole's pose moves only
-    # the moment reference, not the joint torques.
-    rooted = inverse_dynamics(q, qd, qdd, sl, None, armature)
+    rooted = inverse_dynamics(q, qd, qdd, sl, T_world_support, armature)
     T_left_right = fk.leg_fk(q, "left").T_sole_swing
-    p = zmp_from_wrench(rooted.force, rooted.moment)  # in the support sole frame
+    p = zmp_from_wrench(rooted.force, rooted.moment)
+    if T_world_support is not None:  # into the support sole frame: R^T (p - o), R a yaw
+        o = T_world_support[:, :2, 3]
+        p = np.einsum("nji,nj->ni", T_world_support[:, :2, :2], p - o)
     p_left = np.where(
         sl[:, None],
         p,
@@ -88,4 +97,4 @@ def split_torques(
     if len(both):
         other = inverse_dynamics(q[both], qd[both], qdd[both], ~sl[both], None, armature)
         tau[both] += (1.0 - own[both, None]) * other.tau
-    return tau, share
+    return tau, share, rooted

@@ -117,7 +117,7 @@ def simulate_batch(
     groups: dict[tuple[tuple[str, float], ...], list[int]] = {}
     for k, jt in enumerate(trajectories):
         groups.setdefault(_frozen(jt, cfg), []).append(k)
-    results: list[SimResult | None] = [None] * len(trajectories)
+    results: dict[int, SimResult] = {}
     for frozen, members in groups.items():
         sim = sim_model(cfg.servo, cfg.timestep, frozen)
         jts = [trajectories[k] for k in members]
@@ -134,7 +134,7 @@ def simulate_batch(
             results[k] = build_result(
                 jt, sim, cfg, states[i, :n], sensors[i, :n], n_settle, states0[i], controls[i][1]
             )
-    return [r for r in results if r is not None]
+    return [results[k] for k in range(len(trajectories))]
 
 
 def simulate(jt: JointTrajectory, cfg: SimConfig | None = None) -> SimResult:

@@ -111,12 +111,12 @@ def build_result(
     sensors: np.ndarray,
     n_settle: int,
     state0: np.ndarray,
-    motor_ff: np.ndarray | None = None,
+    motor_ff: np.ndarray,
 ) -> SimResult:
     """States (S, nstate) and sensors (S, nsensor) of every physics step -> SimResult.
 
     ``motor_ff`` (S, 23) [N m]: the feedforward torques of all motors at every step, which
-    are the torques of the model's frozen motors (zero velocity); required when it has any."""
+    are the torques of the model's frozen motors (zero velocity)."""
     m = sim.model
     nq, nv = m.nq, m.nv
     qvel_all = states[:, 1 + nq : 1 + nq + nv]
@@ -164,10 +164,7 @@ def build_result(
     w = np.zeros_like(tau)
     tau[:, act] = sensors[n_settle:, _N_POSE : _N_POSE + m.nu]
     w[:, act] = qvel_all[n_settle:][:, sim.qvel_idx[sim.ctrl_idx >= 0]]
-    if not act.all():
-        if motor_ff is None:
-            raise ValueError("a model with frozen joints needs their feedforward torques")
-        tau[:, ~act] = motor_ff[n_settle:, ~act]
+    tau[:, ~act] = motor_ff[n_settle:, ~act]
     energy = energy_from_steps(tau, w, cfg, sub)
     return SimResult(
         t=t,
