@@ -3,7 +3,7 @@
 Both oracles use their own floating-base model of the robot (the generated MJCF / URDF): the
 support foot is held fixed by solving J_foot [v_base; qd] = 0 and the same at the acceleration
 level with their own Jacobians; the joint torques and the ground wrench then follow from the
-floating-base inverse dynamics. Tolerance: 1e-8 relative (to the largest torque), 1e-9 m on
+floating-base inverse dynamics. Tolerance: 1e-12 relative (to the largest torque or force), 1e-9 m on
 the ZMP forms.
 """
 
@@ -121,9 +121,9 @@ def test_torques_and_ground_wrench_match_mujoco(support: str) -> None:
     res = inverse_dynamics(q, qd, qdd, np.full(N, support == "left"))
     tau, wrench = _mujoco(q, qd, qdd, support)
     scale = np.abs(tau).max()
-    assert np.abs(res.tau - tau).max() < 1e-8 * scale
-    assert np.abs(res.force - wrench[:, :3]).max() < 1e-8 * np.abs(wrench[:, :3]).max()
-    assert np.abs(res.moment - wrench[:, 3:]).max() < 1e-8 * np.abs(wrench[:, 3:]).max()
+    assert np.abs(res.tau - tau).max() < 1e-12 * scale
+    assert np.abs(res.force - wrench[:, :3]).max() < 1e-12 * np.abs(wrench[:, :3]).max()
+    assert np.abs(res.moment - wrench[:, 3:]).max() < 1e-12 * np.abs(wrench[:, 3:]).max()
 
 
 @pytest.mark.parametrize("support", ["right", "left"])
@@ -133,7 +133,7 @@ def test_torques_match_pinocchio_rnea(support: str, tmp_path: Path) -> None:
     q, qd, qdd = _trajectory(4)
     res = inverse_dynamics(q, qd, qdd, np.full(N, support == "left"))
     tau = _pinocchio(q, qd, qdd, support, urdf)
-    assert np.abs(res.tau - tau).max() < 1e-8 * np.abs(tau).max()
+    assert np.abs(res.tau - tau).max() < 1e-12 * np.abs(tau).max()
 
 
 def test_compiled_kernel_equals_numpy_reference() -> None:

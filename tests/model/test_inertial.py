@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -10,10 +11,13 @@ from naogait.model.inertial import (
     BODIES,
     CORRECTIONS,
     TOTAL_MASS,
+    com_inertia,
     corrected_records,
     is_physical,
     load_printed,
+    parallel_axis,
 )
+from naogait.sim.model import SimModel
 
 # Entries of the thesis's reoriented ("frame") data that are misprinted in the thesis itself;
 # they are not used by the model, only excluded from the consistency check below.
@@ -79,3 +83,53 @@ def test_left_and_right_bodies_mirror_each_other(left: str) -> None:
     assert a.mass == b.mass
     assert a.com[[0, 2]] == pytest.approx(b.com[[0, 2]], abs=1e-5)
     assert a.com[1] == pytest.approx(-b.com[1], abs=1e-5)
+
+
+# --- the printed tensors are about the joint origin (issue: inertias about the COM) ---------
+
+#: The Nao V5 URDF (ros-naoqi nao_description, naoV50_generated_urdf) gives the torso's tensor
+#: about its centre of mass, as URDF requires [kg m^2]: ixx, iyy, izz, ixy, ixz, iyz.
+V5_URDF_TORSO = (0.00308361, 0.0028835, 0.0015924, 1.43116e-05, -3.30211e-05, -2.70793e-05)
+
+
+def test_printed_tensor_is_the_com_tensor_shifted_to_the_joint() -> None:
+    """inertia_joint = inertia + m (|c|^2 E - c c^T) for every body (1e-15 kg m^2)."""
+    for b in BODIES.values():
+        shifted = b.inertia + parallel_axis(b.mass, b.com)
+        assert shifted == pytest.approx(b.inertia_joint, abs=1e-15)
+        assert com_inertia(b.inertia_joint, b.mass, b.com) == pytest.approx(b.inertia, abs=1e-15)
+
+
+def test_torso_com_tensor_equals_the_v5_urdf() -> None:
+    """The independent V5 URDF torso tensor (6 significant digits) is the COM tensor here
+    (relative 3e-4), and 60 % away from the printed tensor read as about the COM."""
+    ixx, iyy, izz, ixy, ixz, iyz = V5_URDF_TORSO
+    urdf = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+    torso = BODIES["torso"]
+    assert torso.inertia == pytest.approx(urdf, rel=3e-4, abs=1e-8)
+    assert abs(torso.inertia_joint[0, 0] - ixx) / ixx > 0.5
+
+
+def test_radii_of_gyration_are_plausible_about_the_com() -> None:
+    """About the COM the thigh's largest radius of gyration is below half the 100 mm thigh's
+    L / sqrt(12) * 1.3 = 37.5 mm; the printed tensors read as about the COM give 65 mm."""
+    thigh = BODIES["LThigh"]
+    rg = np.sqrt(np.linalg.eigvalsh(thigh.inertia) / thigh.mass)
+    rg_printed = np.sqrt(np.linalg.eigvalsh(thigh.inertia_joint) / thigh.mass)
+    assert rg.max() < 0.1 / np.sqrt(12) * 1.3
+    assert rg_printed.max() > 0.06
+
+
+def test_the_mujoco_model_counts_the_shift_once(sim: SimModel) -> None:
+    """MuJoCo's compiled body inertia, shifted from its COM to the joint origin, gives back the
+    printed tensor (1e-12 kg m^2): the double count (COM data read as about the COM and
+    shifted again) would add m (|c|^2 E - c c^T) a second time."""
+    for b in BODIES.values():
+        i = sim.id(mujoco.mjtObj.mjOBJ_BODY, b.body)
+        R = np.empty(9)
+        mujoco.mju_quat2Mat(R, sim.model.body_iquat[i])
+        R = R.reshape(3, 3)
+        about_com = R @ np.diag(sim.model.body_inertia[i]) @ R.T
+        assert sim.model.body_ipos[i] == pytest.approx(b.com, abs=1e-12)
+        joint = about_com + parallel_axis(b.mass, sim.model.body_ipos[i])
+        assert joint == pytest.approx(b.inertia_joint, abs=1e-12)

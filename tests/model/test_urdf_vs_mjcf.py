@@ -13,6 +13,7 @@ import pinocchio as pin
 import pytest
 
 from naogait.model import constants as c
+from naogait.model import tree
 from naogait.model.urdf import build_urdf
 from naogait.sim.model import SimModel
 from tests.conftest import random_postures
@@ -58,3 +59,34 @@ def test_same_placements_axes_mass_and_com(pin_model: pin.Model, sim: SimModel) 
             assert oMi.translation == pytest.approx(data.xanchor[jid], abs=1e-12)
             axis = oMi.rotation @ np.array(c.JOINTS[name].axis)
             assert axis == pytest.approx(data.xaxis[jid], abs=1e-12)
+
+
+def test_same_inertias_and_joint_space_mass_matrix(pin_model: pin.Model, sim: SimModel) -> None:
+    """Every body's inertia about its COM is the same in the URDF and the MJCF (1e-12 kg m^2),
+    and so is the joint-space block of the mass matrix (CRBA vs mj_fullM without armature,
+    1e-12 kg m^2) at 20 random postures: the two builders count each tensor the same way."""
+    from naogait.model.inertial import BODIES
+
+    for name in c.JOINT_NAMES:
+        body = pin_model.inertias[pin_model.getJointId(name)]
+        child = next(b for b in tree.BODIES if b.joint == name)
+        assert body.inertia == pytest.approx(BODIES[child.name].inertia, abs=1e-12)
+        assert body.lever == pytest.approx(BODIES[child.name].com, abs=1e-12)
+    data = mujoco.MjData(sim.model)
+    pdata = pin_model.createData()
+    M = np.zeros((sim.model.nv, sim.model.nv))
+    for q in random_postures(20, seed=8):
+        data.qpos[:] = 0.0
+        data.qpos[3] = 1.0
+        data.qpos[sim.qpos_idx] = q
+        mujoco.mj_forward(sim.model, data)
+        mujoco.mj_fullM(sim.model, data, M)
+        qp = pin.neutral(pin_model)
+        for j, n in enumerate(c.JOINT_NAMES):
+            qp[pin_model.joints[pin_model.getJointId(n)].idx_q] = q[j]
+        Mp = pin.crba(pin_model, pdata, qp)
+        Mp = np.triu(Mp) + np.triu(Mp, 1).T
+        vm = sim.qvel_idx
+        vp = np.array([pin_model.joints[pin_model.getJointId(n)].idx_v for n in c.JOINT_NAMES])
+        Mj = M[np.ix_(vm, vm)] - np.diag(sim.model.dof_armature[vm])
+        assert Mj == pytest.approx(Mp[np.ix_(vp, vp)], abs=1e-12)

@@ -4,7 +4,13 @@ The packaged file ``data/thesis_inertia.json`` holds the numbers as printed (mm,
 :data:`CORRECTIONS` lists every change naogait makes to them, with its reason; the
 decisions are discussed in docs/robot-model.md. The result, :data:`BODIES`, is in SI units and
 in each body's NAOqi frame: origin at the body's joint, axes parallel to the torso at the
-zero posture (the thesis's "raw" Aldebaran data). Inertia tensors are about the centre of mass.
+zero posture (the thesis's "raw" Aldebaran data).
+
+The printed tensors are about the body's joint origin, not about its centre of mass: they are
+the COM tensors shifted by the parallel-axis theorem (docs/thesis-corrections.md, "Inertia
+reference point"). :attr:`BodyInertial.inertia` is the tensor about the centre of mass
+(:func:`com_inertia`), which is what MuJoCo, the URDF and the Newton-Euler model take;
+:attr:`BodyInertial.inertia_joint` keeps the printed (joint-origin) tensor.
 """
 
 from __future__ import annotations
@@ -93,6 +99,8 @@ class BodyInertial:
         mass: [kg].
         com: centre of mass in the body frame [m], shape (3,).
         inertia: inertia tensor about the COM, body axes [kg m^2], shape (3, 3), symmetric.
+        inertia_joint: the printed tensor, about the body frame's origin (the joint), body
+            axes [kg m^2], shape (3, 3): ``inertia`` shifted by the parallel-axis theorem.
     """
 
     body: str
@@ -101,6 +109,22 @@ class BodyInertial:
     mass: float
     com: np.ndarray
     inertia: np.ndarray
+    inertia_joint: np.ndarray
+
+
+def parallel_axis(mass: float, offset: np.ndarray) -> np.ndarray:
+    """``m (|c|^2 E - c c^T)`` [kg m^2]: what the parallel-axis theorem adds to a tensor about
+    the centre of mass to give it about a point at ``-offset`` from the COM (``offset`` [m]
+    is the COM seen from that point), shape (3, 3)."""
+    c = np.asarray(offset, dtype=float)
+    return mass * (float(c @ c) * np.eye(3) - np.outer(c, c))
+
+
+def com_inertia(inertia_origin: np.ndarray, mass: float, com: np.ndarray) -> np.ndarray:
+    """The tensor about the centre of mass of a body whose tensor about its frame origin is
+    ``inertia_origin`` [kg m^2], with its COM at ``com`` [m] in that frame: ``I_O - m (|c|^2 E
+    - c c^T)``, shape (3, 3)."""
+    return np.asarray(inertia_origin, dtype=float) - parallel_axis(mass, com)
 
 
 def load_printed() -> list[dict[str, Any]]:
@@ -132,16 +156,18 @@ def _to_body(rec: dict[str, Any]) -> BodyInertial:
     asym = float(np.max(np.abs(inertia - inertia.T)))
     if asym > SYMMETRY_TOLERANCE:
         raise ModelDataError(f"inertia of link {rec['link']} is asymmetric by {asym:.3g} kg m^2")
-    inertia = 0.5 * (inertia + inertia.T)
+    inertia_joint = 0.5 * (inertia + inertia.T)
     com = np.array(rec["com_raw_mm"], dtype=float) * 1e-3
-    for arr in (inertia, com):
+    mass = float(rec["mass_kg"])
+    about_com = com_inertia(inertia_joint, mass, com)
+    if not is_physical(about_com):
+        raise ModelDataError(f"link {rec['link']}: the COM inertia is not physical")
+    for arr in (inertia_joint, com, about_com):
         arr.setflags(write=False)
     joint = "Torso" if rec["link"] == "P" else rec["joint"]
-    return BodyInertial(rec["body"], joint, rec["link"], float(rec["mass_kg"]), com, inertia)
+    return BodyInertial(rec["body"], joint, rec["link"], mass, com, about_com, inertia_joint)
 
 
-BODIES: Final = MappingProxyType({b.body: b for b in map(_to_body, corrected_records())})
-TOTAL_MASS: Final = float(sum(b.mass for b in BODIES.values()))  # [kg]
 
 
 def is_physical(inertia: np.ndarray, rtol: float = 1e-12) -> bool:
@@ -156,3 +182,7 @@ def is_physical(inertia: np.ndarray, rtol: float = 1e-12) -> bool:
     if eig[0] <= 0.0:
         return False
     return bool(eig[0] + eig[1] >= eig[2] * (1.0 - rtol))
+
+
+BODIES: Final = MappingProxyType({b.body: b for b in map(_to_body, corrected_records())})
+TOTAL_MASS: Final = float(sum(b.mass for b in BODIES.values()))  # [kg]

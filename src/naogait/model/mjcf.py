@@ -41,7 +41,7 @@ _FLOOR, _SOLE, _OTHER = (1, 6), (2, 3), (4, 1)
 
 
 def _f(*xs: float) -> str:
-    return " ".join(f"{x:.10g}" for x in xs)
+    return " ".join(f"{x:.17g}" for x in xs)
 
 
 def _geoms(body: str) -> list[str]:
@@ -95,7 +95,7 @@ def _geoms(body: str) -> list[str]:
             f'0.0001" group="3"/>'
         )
         sites = [
-            f'<site name="{tree.SOLE_SITE[side]}" pos="0 0 {-c.FOOT_HEIGHT:.10g}" size="0.005"/>'
+            f'<site name="{tree.SOLE_SITE[side]}" pos="0 0 {-c.FOOT_HEIGHT:.17g}" size="0.005"/>'
         ]
         for fsr in c.FSR_NAMES[side]:
             x, y = c.FSR_POSITIONS[fsr]
@@ -171,11 +171,11 @@ def _body_xml(
         j = c.JOINTS[body.joint]
         lines.append(
             f'{pad}  <joint name="{j.name}" axis="{_f(*j.axis)}" range="{_f(j.lower, j.upper)}" '
-            f'damping="{servo.joint_damping(j.name):.10g}" '
-            f'armature="{servo.joint_armature(j.name):.10g}"/>'
+            f'damping="{servo.joint_damping(j.name):.17g}" '
+            f'armature="{servo.joint_armature(j.name):.17g}"/>'
         )
     lines.append(
-        f'{pad}  <inertial pos="{_f(*ine.com)}" mass="{ine.mass:.10g}" '
+        f'{pad}  <inertial pos="{_f(*ine.com)}" mass="{ine.mass:.17g}" '
         f'fullinertia="{_f(*inertia[[0, 1, 2, 0, 0, 1], [0, 1, 2, 1, 2, 2]])}"/>'
     )
     lines += [f"{pad}  {g}" for g in _geoms(body.name)]
@@ -216,8 +216,8 @@ def build_mjcf(
     for name in motors:
         j = c.JOINTS[name]
         actuators.append(
-            f'    <position name="{name}" joint="{name}" kp="{servo.joint_kp(name):.10g}" '
-            f'kv="{servo.joint_kd(name):.10g}" ctrllimited="false" '
+            f'    <position name="{name}" joint="{name}" kp="{servo.joint_kp(name):.17g}" '
+            f'kv="{servo.joint_kd(name):.17g}" ctrllimited="false" '
             f'forcerange="{_f(-j.max_torque, j.max_torque)}"/>'
         )
     body_lines = _body_xml(root, servo, 2, frozen, pos=(0.0, 0.0, standing_torso_height()))
@@ -225,7 +225,7 @@ def build_mjcf(
         [
             '<mujoco model="nao_v5">',
             '  <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>',
-            f'  <option timestep="{timestep:.10g}" integrator="implicitfast" cone="elliptic"/>',
+            f'  <option timestep="{timestep:.17g}" integrator="implicitfast" cone="elliptic"/>',
             f'  <default><geom solref="{_f(*SOLE_SOLREF)}" solimp="0.95 0.99 0.001"/></default>',
             '  <visual><global offwidth="1280" offheight="720"/></visual>',
             "  <worldbody>",

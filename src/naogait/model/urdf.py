@@ -17,7 +17,7 @@ from naogait.model.inertial import BODIES as INERTIALS
 
 
 def _f(*xs: float) -> str:
-    return " ".join(f"{x:.10g}" for x in xs)
+    return " ".join(f"{x:.17g}" for x in xs)
 
 
 def _link(name: str) -> list[str]:
@@ -27,10 +27,10 @@ def _link(name: str) -> list[str]:
         f"  <link name={quoteattr(name)}>",
         "    <inertial>",
         f'      <origin xyz="{_f(*ine.com)}" rpy="0 0 0"/>',
-        f'      <mass value="{ine.mass:.10g}"/>',
+        f'      <mass value="{ine.mass:.17g}"/>',
         "      <inertia "
         + " ".join(
-            f'i{a}{b}="{inertia["xyz".index(a), "xyz".index(b)]:.10g}"'
+            f'i{a}{b}="{inertia["xyz".index(a), "xyz".index(b)]:.17g}"'
             for a, b in ("xx", "xy", "xz", "yy", "yz", "zz")
         )
         + "/>",
@@ -54,9 +54,9 @@ def build_urdf(servo: ServoParams | None = None) -> str:
             f'    <child link="{body.name}"/>',
             f'    <origin xyz="{_f(*body.pos)}" rpy="0 0 0"/>',
             f'    <axis xyz="{_f(*j.axis)}"/>',
-            f'    <limit lower="{j.lower:.10g}" upper="{j.upper:.10g}" '
-            f'effort="{j.max_torque:.10g}" velocity="{j.max_velocity:.10g}"/>',
-            f'    <dynamics damping="{servo.joint_damping(j.name):.10g}"/>',
+            f'    <limit lower="{j.lower:.17g}" upper="{j.upper:.17g}" '
+            f'effort="{j.max_torque:.17g}" velocity="{j.max_velocity:.17g}"/>',
+            f'    <dynamics damping="{servo.joint_damping(j.name):.17g}"/>',
         ]
         if j.name == c.COUPLED_SLAVE:
             out.append(f'    <mimic joint="{c.COUPLED_MASTER}" multiplier="1" offset="0"/>')
@@ -68,7 +68,7 @@ def build_urdf(servo: ServoParams | None = None) -> str:
             f'  <joint name="{site}_fixed" type="fixed">',
             f'    <parent link="{tree.SOLE_BODY[side]}"/>',
             f'    <child link="{site}"/>',
-            f'    <origin xyz="0 0 {-c.FOOT_HEIGHT:.10g}" rpy="0 0 0"/>',
+            f'    <origin xyz="0 0 {-c.FOOT_HEIGHT:.17g}" rpy="0 0 0"/>',
             "  </joint>",
         ]
     out += ["</robot>", ""]
