@@ -18,7 +18,7 @@ import numpy as np
 from scipy.optimize import minimize
 from scipy.spatial.transform import Rotation
 
-from naogait.gait.presets import load_gait
+from naogait.gait.presets import load
 from naogait.gait.trajectory import bryant_angles, generate, poses
 from naogait.kinematics.coupled_ik import solve_coupled
 from naogait.kinematics.joints import support_is_left
@@ -26,7 +26,7 @@ from naogait.kinematics.leg_ik import leg_fk
 
 
 def main() -> None:
-    traj = generate(load_gait("oscillating")[0], 100.0)
+    traj = generate(load("oscillating").params, 100.0)
     args = (traj.T_world_torso, poses(traj.lfoot), poses(traj.rfoot), support_is_left(traj))
     solve_coupled(*args)  # warm-up
     best = np.inf

@@ -9,14 +9,14 @@ from __future__ import annotations
 
 import time
 
-from naogait.gait.presets import load_gait
+from naogait.gait.presets import load
 from naogait.optimize.objective import evaluate
 from naogait.optimize.search import gait_at
 from naogait.optimize.thesis_method import thesis_optimisation
 
 
 def main() -> None:
-    base = load_gait("double-support")[0]
+    base = load("double-support").params
     evaluate([base], threads=1)  # warm-up (kernel cache, model build)
     t0 = time.perf_counter()
     res = thesis_optimisation(base, threads=2)

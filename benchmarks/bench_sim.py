@@ -20,7 +20,7 @@ import time
 import mujoco
 import numpy as np
 
-from naogait.gait.presets import load_gait
+from naogait.gait.presets import load
 from naogait.gait.trajectory import generate
 from naogait.kinematics.joints import gait_joints
 from naogait.sim.config import SimConfig
@@ -44,7 +44,7 @@ def raw_loop(model: mujoco.MjModel, state0: np.ndarray, controls: np.ndarray) ->
 
 
 def main() -> None:
-    p = load_gait("aldebaran")[0].replace(ns=19)  # 10.5 s of walking
+    p = load("aldebaran").params.replace(ns=19)  # 10.5 s of walking
     jt = gait_joints(generate(p))
     cfg = SimConfig()
     n_settle = round(cfg.settle / cfg.timestep)

@@ -2,12 +2,45 @@
 
 The CLI turns any :class:`NaogaitError` into a one-line message and exit code 2. Library users
 can catch the root class or a specific subclass and read the structured attributes
-(``joint``, ``value``, ``lower``, ``upper``, ``time`` ...), never parse the message.
+(``joint``, ``value``, ``lower``, ``upper``, ``time``, ``step`` ...), never parse the message.
+
+Domains: robot model (:class:`UnknownJointError`, :class:`JointLimitError`,
+:class:`ModelDataError`), parameters and files (:class:`ParameterError`,
+:class:`GaitFileError`, :class:`ProblemSizeError`), gaits and plans
+(:class:`InfeasibleGaitError`, :class:`PlanError`), kinematics (:class:`UnreachableError`,
+:class:`IKResidualError`), recordings (:class:`RecordingError`), export
+(:class:`UnsafeTrajectoryError`), optimisation (:class:`ResultsFileError`) and the
+environment (:class:`DependencyError`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+import math
+from collections.abc import Iterable, Sequence
+
+
+def show(value: object) -> str:
+    """A value as a user reads it: plain numbers (no ``np.float64(...)``), strings quoted."""
+    if isinstance(value, bool):
+        return str(value).lower()
+    try:
+        import numpy as np
+
+        if isinstance(value, np.generic):
+            value = value.item()
+        if isinstance(value, np.ndarray):
+            value = value.tolist()
+    except ImportError:  # pragma: no cover - numpy is a dependency
+        pass
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            return str(value)
+        return f"{value:.6g}"
+    if isinstance(value, tuple | list):
+        return "(" + ", ".join(show(v) for v in value) + ")"
+    if isinstance(value, str):
+        return repr(value)
+    return str(value)
 
 
 class NaogaitError(Exception):
@@ -53,13 +86,138 @@ class JointLimitError(NaogaitError, ValueError):
 
 
 class ParameterError(NaogaitError, ValueError):
-    """A configuration or function parameter with an invalid value."""
+    """A configuration or function parameter with an invalid value.
 
-    def __init__(self, name: str, value: object, reason: str) -> None:
+    Attributes:
+        name: the parameter.
+        value: its value (SI units inside naogait).
+        reason: what is wrong, and what would be valid.
+        shown: the value as the user wrote it (e.g. ``"-38.5 mm"`` from a gait file in thesis
+            units); the message uses it instead of ``value`` when given.
+    """
+
+    def __init__(self, name: str, value: object, reason: str, shown: str | None = None) -> None:
         self.name = name
         self.value = value
         self.reason = reason
-        super().__init__(f"{name} = {value!r}: {reason}")
+        self.shown = shown
+        super().__init__(f"{name} = {shown if shown is not None else show(value)}: {reason}")
+
+    def with_shown(self, shown: str) -> ParameterError:
+        """The same error, the value shown as ``shown`` (same class and attributes)."""
+        err = type(self).__new__(type(self))
+        err.__dict__.update(self.__dict__)
+        err.shown = shown
+        Exception.__init__(err, f"{self.name} = {shown}: {self.reason}")
+        return err
+
+
+class InfeasibleGaitError(ParameterError):
+    """A gait whose parameters are valid one by one but that the robot cannot perform (legs
+    out of reach, a sole below the floor): ``name`` is the parameter to change, ``time`` [s]
+    the first sample concerned."""
+
+    def __init__(
+        self, name: str, value: object, reason: str, time: float, shown: str | None = None
+    ) -> None:
+        self.time = time
+        super().__init__(name, value, reason, shown)
+
+
+class GaitFileError(NaogaitError):
+    """A gait or configuration file that cannot be used: ``path`` and ``reason``."""
+
+    def __init__(self, path: str, reason: str) -> None:
+        self.path, self.reason = path, reason
+        super().__init__(f"{path}: {reason}")
+
+
+class ProblemSizeError(ParameterError):
+    """A problem too large to compute (samples, steps, trials): ``limit`` is the bound."""
+
+    def __init__(self, name: str, value: object, limit: object, reason: str) -> None:
+        self.limit = limit
+        super().__init__(name, value, reason)
+
+
+class PlanError(NaogaitError, ValueError):
+    """A footstep plan that breaks a limit: ``step`` (1-based, 0 for the whole plan),
+    ``quantity``, ``value`` and ``limit`` in the units named by ``unit``."""
+
+    def __init__(
+        self, step: int, quantity: str, value: float, limit: float, unit: str, why: str = ""
+    ) -> None:
+        self.step, self.quantity = step, quantity
+        self.value, self.limit, self.unit = float(value), float(limit), unit
+        where = f"step {step}" if step else "plan"
+        extra = f" ({why})" if why else ""
+        super().__init__(
+            f"{where}: {quantity} {self.value:.4g} {unit} is beyond its limit "
+            f"{self.limit:.4g} {unit}{extra}"
+        )
+
+
+class UnreachableError(NaogaitError, ValueError):
+    """A leg target out of reach: ``time`` [s] of the first bad sample, ``excess`` [m] beyond
+    the stretched (or under the folded) leg, ``side``."""
+
+    def __init__(self, side: str, time: float, excess: float, reach: float, folded: bool) -> None:
+        self.side, self.time, self.excess = side, time, excess
+        what = "closer than the folded" if folded else "beyond the stretched"
+        super().__init__(
+            f"{side} leg target at t = {time:.3f} s is {excess * 1e3:.3f} mm {what} leg "
+            f"({reach * 1e3:.1f} mm hip-to-ankle)"
+        )
+
+
+class IKResidualError(NaogaitError):
+    """The coupled inverse kinematics leaves the swing foot's orientation off by more than the
+    tolerance: ``time`` [s] of the worst sample, ``error`` and ``tolerance`` [rad]."""
+
+    def __init__(self, time: float, error: float, tolerance: float) -> None:
+        self.time, self.error, self.tolerance = time, error, tolerance
+        super().__init__(
+            f"the coupled IK misses the swing-foot orientation by {math.degrees(error):.2f} deg "
+            f"at t = {time:.2f} s (tolerance {math.degrees(tolerance):.2f} deg): the HipYawPitch "
+            "coupling cannot realise this foot motion (reduce the foot/pelvis rotations)"
+        )
+
+
+class RecordingError(NaogaitError):
+    """A recording (CSV) that cannot be used: ``path`` and ``reason``."""
+
+    def __init__(self, path: str, reason: str) -> None:
+        self.path, self.reason = path, reason
+        super().__init__(f"recording {path}: {reason}")
+
+
+class UnsafeTrajectoryError(NaogaitError):
+    """A trajectory that breaks a safety rule for the real robot: ``violations`` lists them
+    (the message names the first)."""
+
+    def __init__(self, what: str, violations: Sequence[object], forceable: bool = True) -> None:
+        self.violations = tuple(violations)
+        self.forceable = forceable
+        hint = "--force to export anyway" if forceable else "not exported even with --force"
+        super().__init__(
+            f"refused to export {what}: {violations[0]} ({len(violations)} violation(s); {hint})"
+        )
+
+
+class ResultsFileError(NaogaitError):
+    """An optimisation results file that cannot be used: ``path`` and ``reason``."""
+
+    def __init__(self, path: str, reason: str) -> None:
+        self.path, self.reason = path, reason
+        super().__init__(f"results file {path}: {reason}")
+
+
+class DependencyError(NaogaitError):
+    """An optional dependency or system facility that is missing: ``what`` and how to get it."""
+
+    def __init__(self, what: str, how: str) -> None:
+        self.what, self.how = what, how
+        super().__init__(f"{what} is not available: {how}")
 
 
 class ModelDataError(NaogaitError):

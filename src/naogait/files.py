@@ -1,12 +1,25 @@
-"""Atomic file output: a file is either fully written or not there at all."""
+"""Files: atomic output (a file is either fully written or not there at all) and guarded input
+(regular files only, bounded size, UTF-8, TOML with a one-line error for every failure)."""
 
 from __future__ import annotations
 
+import json
+import math
 import os
+import stat
 import tempfile
+import tomllib
 from pathlib import Path
+from typing import Any
 
-from naogait.errors import ParameterError
+import numpy as np
+
+from naogait.errors import GaitFileError, ParameterError
+
+#: Largest text input naogait reads [bytes]: gait, plan and configuration files.
+MAX_TEXT_BYTES = 4 * 1024 * 1024
+#: Largest recording (CSV) naogait reads [bytes].
+MAX_RECORDING_BYTES = 512 * 1024 * 1024
 
 
 def write_atomic_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
@@ -15,6 +28,8 @@ def write_atomic_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     parent = dest.parent if str(dest.parent) else Path(".")
     if not parent.is_dir():
         raise ParameterError("output", str(dest), "its directory does not exist")
+    if dest.is_dir():
+        raise ParameterError("output", str(dest), "is a directory, not a file")
     fd, tmp = tempfile.mkstemp(dir=parent, prefix=f".{dest.name}.", suffix=".tmp")
     try:
         # mkstemp makes the file private (0600); give it the permissions open() would
@@ -37,3 +52,79 @@ def _umask() -> int:
 def write_atomic(path: str | os.PathLike[str], text: str) -> Path:
     """Write text (UTF-8) atomically; see :func:`write_atomic_bytes`."""
     return write_atomic_bytes(path, text.encode())
+
+
+def check_input(path: str | os.PathLike[str], what: str, max_bytes: int) -> Path:
+    """The path of an existing regular file of at most ``max_bytes``, or a
+    :class:`GaitFileError` naming the problem (missing, a directory, a FIFO or device, too
+    big, unreadable)."""
+    p = Path(path)
+    try:
+        st = p.stat()
+    except FileNotFoundError:
+        raise GaitFileError(str(p), f"{what} does not exist") from None
+    except OSError as exc:
+        raise GaitFileError(str(p), f"{what} cannot be read ({exc.strerror})") from None
+    if stat.S_ISDIR(st.st_mode):
+        raise GaitFileError(str(p), f"{what} is a directory, not a file")
+    if not stat.S_ISREG(st.st_mode):
+        raise GaitFileError(str(p), f"{what} is not a regular file (a pipe or a device)")
+    if st.st_size > max_bytes:
+        raise GaitFileError(
+            str(p), f"{what} is {st.st_size} bytes, more than the {max_bytes} bytes naogait reads"
+        )
+    if not os.access(p, os.R_OK):
+        raise GaitFileError(str(p), f"{what} cannot be read (permission denied)")
+    return p
+
+
+def read_text(path: str | os.PathLike[str], what: str, max_bytes: int = MAX_TEXT_BYTES) -> str:
+    """A UTF-8 text file's content, guarded by :func:`check_input`."""
+    p = check_input(path, what, max_bytes)
+    try:
+        return p.read_bytes().decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise GaitFileError(
+            str(p), f"{what} is not UTF-8 text (byte {exc.start}: {exc.reason})"
+        ) from None
+    except OSError as exc:
+        raise GaitFileError(str(p), f"{what} cannot be read ({exc.strerror})") from None
+
+
+def read_toml(path: str | os.PathLike[str], what: str) -> dict[str, Any]:
+    """A TOML file as a table, with a one-line :class:`GaitFileError` for every failure."""
+    text = read_text(path, what)
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise GaitFileError(str(path), f"{what} is not valid TOML ({exc})") from None
+
+
+def strict_keys(table: dict[str, Any], valid: tuple[str, ...], where: str) -> None:
+    """Refuse unknown keys in a TOML table, naming the valid ones."""
+    unknown = sorted(set(table) - set(valid))
+    if unknown:
+        raise ParameterError(
+            unknown[0], table[unknown[0]], f"unknown key in {where}; valid keys: {', '.join(valid)}"
+        )
+
+
+def _finite(obj: Any) -> Any:
+    if isinstance(obj, float) and not math.isfinite(obj):
+        raise ParameterError("output", obj, "a non-finite number would be written (not written)")
+    if isinstance(obj, dict):
+        return {str(k): _finite(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_finite(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return _finite(obj.tolist())
+    if isinstance(obj, np.bool_):
+        return bool(obj)
+    if isinstance(obj, np.floating | np.integer):
+        return _finite(obj.item())
+    return obj
+
+
+def to_json(obj: Any) -> str:
+    """JSON text of ``obj`` (numpy arrays as lists); NaN or inf are refused, never written."""
+    return json.dumps(_finite(obj), indent=2, allow_nan=False)

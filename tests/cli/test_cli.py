@@ -49,7 +49,7 @@ def test_model_writes_loadable_files(capsys: pytest.CaptureFixture[str], tmp_pat
     assert code == 0
     info = json.loads(out)
     assert info["total_mass_kg"] == pytest.approx(5.30539)
-    assert mujoco.MjModel.from_xml_path(str(xml)).nu == 23
+    assert mujoco.MjModel.from_xml_path(str(xml)).nu == 23 + 2  # motors and the push actuators
     assert '<mimic joint="LHipYawPitch"' in urdf.read_text()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["nao.urdf", "nao.xml"]  # no temp left
 
@@ -81,11 +81,11 @@ def test_stand_and_demo(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> N
         (["zmp", "/no/file.toml"], "does not exist"),
         (["joints", "aldebaran", "--rate", "-3"], "rate"),
         (["export", "aldebaran", "--naoqi", "x", "--transition", "0"], "--transition"),
-        (["analyze", "/no/rec.csv"], "cannot be read"),
-        (["currents", "/no/log.csv"], "cannot be read"),
+        (["analyze", "/no/rec.csv"], "recording /no/rec.csv: does not exist"),
+        (["currents", "/no/log.csv"], "recording /no/log.csv: does not exist"),
         (["optimize", "--method", "de", "--params", "T2"], "--bounds is needed for T2"),
         (["optimize", "--method", "de", "--params", "dy_p", "--bounds", "3"], "low:high"),
-        (["identify", "/no/joints.csv"], "cannot be read"),
+        (["identify", "/no/joints.csv"], "does not exist"),
     ],
 )
 def test_every_verb_reports_user_errors_in_one_line(

@@ -36,14 +36,14 @@ def test_compare_default_gaits(capsys: pytest.CaptureFixture[str], tmp_path: Pat
 def test_over_limit_names_the_saturating_motors() -> None:
     """The oscillating gait (chapter 6, no double support) asks the ankle rolls for about
     5 N m against their 3.35 N m."""
-    from naogait.gait.presets import load_gait
+    from naogait.gait.presets import load
     from naogait.gait.trajectory import generate
     from naogait.kinematics.joints import gait_joints
     from naogait.report.compare import over_limit
 
-    found = over_limit(gait_joints(generate(load_gait("oscillating")[0])))
+    found = over_limit(gait_joints(generate(load("oscillating").params)))
     assert any(f.startswith("LAnkleRoll ") and f.endswith("/3.35 N m") for f in found)
-    assert over_limit(gait_joints(generate(load_gait("aldebaran")[0]))) == []
+    assert over_limit(gait_joints(generate(load("aldebaran").params))) == []
 
 
 def test_compare_without_feedforward(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:

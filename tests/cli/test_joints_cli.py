@@ -32,7 +32,7 @@ def test_joints_outputs(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> N
     )
     info = json.loads(capsys.readouterr().out)
     assert info["ik_converged"] and info["limit_violations"] == []
-    assert 0 < info["ik_residual_max_rad2"] < 1e-3
+    assert 0 < info["ik_error_max_rad"] < info["ik_tolerance_rad"]  # measured 0.57 deg
     data = np.genfromtxt(csv, delimiter=",", names=True)
     assert data.dtype.names == ("time", *c.JOINT_NAMES)
     assert np.array_equal(data["LHipYawPitch"], data["RHipYawPitch"])
@@ -43,7 +43,9 @@ def test_joints_reports_velocity_violations(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     fast = tmp_path / "fast.toml"
-    fast.write_text("ns = 4\nT1 = 0.1\nT2 = 0.1\nT3 = 0.1\ndx_p = 40\ndz_f = 30\n")
+    fast.write_text(
+        'base = "elementary"\nns = 4\nT1 = 0.1\nT2 = 0.1\nT3 = 0.1\ndx_p = 40\ndz_f = 30\n'
+    )
     assert main(["joints", str(fast), "--json"]) == 0
     kinds = {v["kind"] for v in json.loads(capsys.readouterr().out)["limit_violations"]}
     assert "velocity" in kinds

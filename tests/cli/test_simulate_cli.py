@@ -41,28 +41,23 @@ def test_text_output_and_display_fallbacks(
 ) -> None:
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
-    assert main(["simulate", "oscillating", "--view"]) == 0
-    out = capsys.readouterr().out
-    assert "--view needs a display" in out
-    assert "oscillating: walked without falling" in out and "mm RMS" in out
+    assert main(["simulate", "oscillating", "--view"]) == 2
+    out, err = capsys.readouterr()
+    assert "--view is not available: it needs a display" in err and err.count("\n") == 1
+    assert "oscillating: walked without falling" in out and "mm RMS" in out  # summary kept
 
 
 def test_summary_of_a_walk_that_falls_at_once_has_no_nan() -> None:
     """A fall at the very first sample still leaves one sample to summarise."""
     import dataclasses
 
-    from naogait.cli.common import to_json
-    from naogait.cli.simulate_cmd import summary
-    from naogait.dynamics.gait_dynamics import gait_dynamics
-    from naogait.gait.presets import load_gait
-    from naogait.gait.trajectory import generate
-    from naogait.kinematics.joints import gait_joints
-    from naogait.sim.playback import simulate
+    from naogait.files import to_json
+    from naogait.pipeline import run
+    from naogait.sim.summary import sim_summary
+    from naogait.stability.evaluate import zmp_rms_from_model
 
-    traj = generate(load_gait("elementary")[0])
-    jt = gait_joints(traj)
-    r = simulate(jt)
-    at_once = dataclasses.replace(r, fell=True, t_fall=float(r.t[0]))
-    text = to_json(summary(at_once, gait_dynamics(traj, jt)))
+    g = run("elementary")
+    at_once = dataclasses.replace(g.sim, fell=True, t_fall=float(g.sim.t[0]))
+    text = to_json(sim_summary(at_once, zmp_rms_from_model(at_once, g.dynamics)))
     assert "NaN" not in text and "Infinity" not in text
-    assert json.loads(text)["fall_time_s"] == float(r.t[0])
+    assert json.loads(text)["fall_time_s"] == float(g.sim.t[0])

@@ -3,7 +3,8 @@
 Both oracles use their own floating-base model of the robot (the generated MJCF / URDF): the
 support foot is held fixed by solving J_foot [v_base; qd] = 0 and the same at the acceleration
 level with their own Jacobians; the joint torques and the ground wrench then follow from the
-floating-base inverse dynamics. Tolerance: 1e-12 relative (to the largest torque or force), 1e-9 m on
+floating-base inverse dynamics. Tolerance: 1e-12 relative (to the largest torque or force),
+1e-9 m on
 the ZMP forms.
 """
 

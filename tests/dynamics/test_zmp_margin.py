@@ -10,7 +10,7 @@ import pytest
 from naogait.cli.main import main
 from naogait.dynamics import margin
 from naogait.dynamics.gait_dynamics import gait_dynamics
-from naogait.gait.presets import load_gait
+from naogait.gait.presets import load
 from naogait.gait.trajectory import PHASES, generate
 from naogait.kinematics.joints import gait_joints
 
@@ -31,7 +31,7 @@ def test_hull_of_two_soles_is_used_in_double_support() -> None:
 
 
 def test_gait_dynamics_of_the_double_support_gait() -> None:
-    traj = generate(load_gait("double-support")[0])
+    traj = generate(load("double-support").params)
     jt = gait_joints(traj)
     d = gait_dynamics(traj, jt)
     assert np.abs(d.zmp - d.zmp_centroidal).max() < 1e-9

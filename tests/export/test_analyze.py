@@ -9,13 +9,12 @@ import numpy as np
 import pytest
 
 from naogait.cli.main import main
-from naogait.export.naoqi import CURRENT_KEYS, FSR_KEYS, LEG_JOINTS, POSITION_KEYS
-from naogait.gait.presets import load_gait
+from naogait.gait.presets import load
 from naogait.gait.trajectory import generate
 from naogait.kinematics.joints import gait_joints
-from naogait.model import constants as c
 from naogait.sim.playback import simulate
 from naogait.stability.evaluate import sim_stability
+from tests.export.recording import write_recording
 
 
 def test_analyze_reproduces_the_simulated_indices(
@@ -25,23 +24,9 @@ def test_analyze_reproduces_the_simulated_indices(
     back the simulation's FSR-ZMP delta_w* (tolerance 15 %, measured 6-11 %: the recording
     rebuilds the soles from the joint angles as if the support foot were flat and finds the
     steps from those poses, while the simulated soles tilt a little)."""
-    traj = generate(load_gait("aldebaran")[0].replace(ns=9))
+    traj = generate(load("aldebaran").params.replace(ns=9))
     r = simulate(gait_joints(traj))
-    motors = list(r.energy.motors)
-    cols = {"time": r.t}
-    for k, key in enumerate(FSR_KEYS):
-        cols[key] = r.fsr[:, k]
-    for j, key in zip(LEG_JOINTS, POSITION_KEYS, strict=True):
-        cols[key] = r.q[:, c.JOINT_INDEX[j]]
-    for j, key in zip(LEG_JOINTS, CURRENT_KEYS, strict=True):
-        cols[key] = r.energy.current[:, motors.index(j if j != "RHipYawPitch" else "LHipYawPitch")]
-    f = tmp_path / "rec.csv"
-    f.write_text(
-        ",".join(cols)
-        + "\n"
-        + "\n".join(",".join(f"{cols[k][i]:.9g}" for k in cols) for i in range(len(r.t)))
-        + "\n"
-    )
+    f = write_recording(tmp_path / "rec.csv", r)
     assert main(["analyze", str(f), "--json", "--plot", str(tmp_path / "a.png")]) == 0
     found = json.loads(capsys.readouterr().out)
     sim = sim_stability(r, traj, "fsr")
@@ -67,4 +52,4 @@ def test_analyze_rejects_incomplete_recordings(
     f = tmp_path / "bad.csv"
     f.write_text("time,foo\n0,1\n0.1,2\n")
     assert main(["analyze", str(f)]) == 2
-    assert "misses the columns" in capsys.readouterr().err
+    assert "misses the joint angles" in capsys.readouterr().err

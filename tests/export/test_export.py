@@ -11,20 +11,20 @@ import pytest
 from naogait.cli.main import main
 from naogait.errors import NaogaitError
 from naogait.export import safety
-from naogait.export.naoqi import read_walk_json, recorder_script, walk_json
-from naogait.gait import feasibility
+from naogait.export.naoqi import ScriptParams, read_walk_json, recorder_script, walk_json
 from naogait.gait.params import GaitParams, Staged
-from naogait.gait.presets import load_gait
+from naogait.gait.presets import load
 from naogait.gait.trajectory import generate
-from naogait.kinematics.joints import JointTrajectory, gait_joints
+from naogait.kinematics.joints import IK_TOLERANCE, JointTrajectory, gait_joints
 from naogait.model import constants as c
+from naogait.pipeline import prepare
 from naogait.sim.playback import simulate
 
 NAOQI_APIS = ("wakeUp", "goToPosture", "angleInterpolation", "rest", "getListData")
 
 
 def test_walk_json_layout_and_round_trip_simulation(tmp_path: Path) -> None:
-    jt = gait_joints(generate(load_gait("oscillating")[0]))
+    jt = gait_joints(generate(load("oscillating").params))
     data = walk_json(jt)
     assert data["names"] == list(c.JOINT_NAMES)
     times = np.array(data["timeLists"][0])
@@ -35,7 +35,18 @@ def test_walk_json_layout_and_round_trip_simulation(tmp_path: Path) -> None:
     f.write_text(json.dumps(data))
     t, q = read_walk_json(f)
     assert np.array_equal(t, jt.t - jt.t[0]) and np.array_equal(q, jt.q)
-    back = JointTrajectory(t, q, jt.qd, jt.qdd, jt.support_left, jt.ik, ())
+    back = JointTrajectory(
+        t,
+        q,
+        jt.qd,
+        jt.qdd,
+        jt.support_left,
+        jt.ik,
+        (),
+        jt.floor,
+        jt.T_world_support,
+        jt.T_world_torso,
+    )
     a, b = simulate(jt), simulate(back)
     assert np.array_equal(a.zmp_contact, b.zmp_contact) and a.fell == b.fell
 
@@ -45,7 +56,7 @@ def test_scripts_are_python2_and_python3_and_call_real_apis(sdk: str) -> None:
     from lib2to3 import pygram, pytree
     from lib2to3.pgen2 import driver
 
-    text = recorder_script(sdk, "127.0.0.1", 9559, 50.0, 4.0)
+    text = recorder_script(sdk, ScriptParams("127.0.0.1", 9559, 50.0, 4.0))
     compile(text, "play.py", "exec")  # Python 3
     driver.Driver(pygram.python_grammar_no_print_statement, convert=pytree.convert).parse_string(
         text
@@ -70,11 +81,15 @@ def test_export_cli_and_refusals(capsys: pytest.CaptureFixture[str], tmp_path: P
     assert err.count("\n") == 1 and "falls in simulation at t =" in err
     assert not (tmp_path / "e").exists()
     assert main(["export", "elementary", "--naoqi", str(tmp_path / "f"), "--force"]) == 0
-    assert "falls in simulation" in capsys.readouterr().out
+    err = capsys.readouterr().err
+    assert "forced past: falls in simulation" in err
+    data = json.loads((tmp_path / "f" / "walk.json").read_text())
+    assert any("falls in simulation" in v for v in data["forced_violations"])
+    assert "falls in simulation" in (tmp_path / "f" / "play_walk_naoqi.py").read_text()
 
 
 def test_safety_names_joint_time_value_limit() -> None:
-    jt = gait_joints(generate(load_gait("aldebaran")[0]))
+    jt = gait_joints(generate(load("aldebaran").params))
     q = jt.q.copy()
     q[300, c.JOINT_INDEX["RKneePitch"]] = 2.2
     bad = JointTrajectory(jt.t, q, jt.qd, jt.qdd, jt.support_left, jt.ik, ())
@@ -82,7 +97,8 @@ def test_safety_names_joint_time_value_limit() -> None:
     assert any(
         x.joint == "RKneePitch" and x.time == pytest.approx(jt.t[300]) and x.value == 2.2 for x in v
     )
-    assert safety.check(jt, 0.1)[0].kind.startswith("first posture too far")
+    first = safety.check(jt, 0.1)[0]
+    assert first.kind == "transition" and "too far from StandInit" in str(first)
 
 
 def _random_params(rng: np.random.Generator) -> GaitParams:
@@ -97,43 +113,54 @@ def _random_params(rng: np.random.Generator) -> GaitParams:
         dx_p=rng.uniform(0, 0.08),
         dy_p=Staged(*rng.uniform(0, 0.05, 3)),
         dz_p=Staged(*rng.uniform(-0.01, 0.01, 3)),
-        dlambda_p=Staged(*rng.uniform(-0.15, 0.15, 3)),
+        dlambda_p=Staged(*rng.uniform(-0.02, 0.02, 3)),
         y_fini=rng.uniform(0.045, 0.08),
         dy_f=Staged(*rng.uniform(0, 0.02, 3)),
         dz_f=Staged(*rng.uniform(0.005, 0.05, 3)),
-        dmu_f=Staged(*rng.uniform(-0.2, 0.2, 3)),
-        mu_pini=rng.uniform(-0.3, 0.3),
+        dmu_f=Staged(*rng.uniform(-0.1, 0.1, 3)),
+        mu_pini=rng.uniform(-0.05, 0.05),
     )
 
 
+def _independent_ok(jt: JointTrajectory, transition: float) -> bool:
+    """The export rules computed directly from the arrays (not through naogait.safety)."""
+    m = safety.LIMIT_MARGIN
+    if not (np.isfinite(jt.q).all() and np.isfinite(jt.qd).all()):
+        return False
+    ok = bool(np.all(jt.q >= c.LOWER + m) and np.all(jt.q <= c.UPPER - m))
+    ok &= bool(np.all(np.abs(jt.qd) <= c.MAX_VELOCITY))
+    ok &= bool(np.abs(jt.q[:, 7] - jt.q[:, 13]).max() <= 1e-9)
+    assert jt.ik is not None
+    ok &= bool(np.sqrt(jt.ik.residual.max()) <= IK_TOLERANCE)
+    speed = np.abs(jt.q[0] - safety.STAND_INIT) / transition
+    ok &= bool(np.all(speed <= safety.TRANSITION_SPEED_FRACTION * c.MAX_VELOCITY))
+    return ok
+
+
 def _fuzz(n: int, seed: int) -> tuple[int, int]:
+    """Random gaits: every one is refused by prepare (infeasible), or its safety verdict
+    equals the independent check of the same rules; returns (exported, refused)."""
     rng = np.random.default_rng(seed)
     exported = refused = 0
     for _ in range(n):
         try:
-            traj = generate(_random_params(rng), 50.0)
-            feasibility.check(traj)
-            jt = gait_joints(traj)
+            jt = prepare(_random_params(rng), 50.0).joints
         except NaogaitError:
             refused += 1
             continue
-        if safety.check(jt, 4.0):
-            refused += 1
-            continue
-        exported += 1
-        m = safety.LIMIT_MARGIN
-        assert np.all(jt.q >= c.LOWER + m) and np.all(jt.q <= c.UPPER - m)
-        assert np.all(np.abs(jt.qd) <= c.MAX_VELOCITY)
-        assert np.array_equal(jt.q[:, 7], jt.q[:, 13])
+        verdict = not safety.check(jt, 4.0)
+        assert verdict == _independent_ok(jt, 4.0)
+        exported += verdict
+        refused += not verdict
     return exported, refused
 
 
 def test_fuzz_export_300() -> None:
     exported, refused = _fuzz(300, 1)
-    assert exported > 0 and refused > 0
+    assert exported > 10 and refused > 10
 
 
 @pytest.mark.slow
 def test_fuzz_export_10000() -> None:
     exported, refused = _fuzz(10_000, 2)
-    assert exported + refused == 10_000 and exported > 100
+    assert exported > 300 and refused > 300

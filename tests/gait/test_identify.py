@@ -13,14 +13,16 @@ import numpy as np
 import pytest
 from hypothesis import Phase, given, settings
 
-from naogait.cli.joints_cmd import joints_csv
-from naogait.errors import NaogaitError, ParameterError
+from naogait.errors import NaogaitError, RecordingError
+from naogait.export.recordings import read_recording
 from naogait.gait.identify import identify_joints, identify_poses
-from naogait.gait.observe import ObservedPoses, poses_from_joints, read_joints_csv
-from naogait.gait.params import ANGLE_FIELDS, LENGTH_FIELDS, GaitParams, Staged
-from naogait.gait.presets import load_gait
+from naogait.gait.observe import ObservedPoses, poses_from_joints
+from naogait.gait.params import GaitParams, Staged
+from naogait.gait.presets import load
 from naogait.gait.trajectory import generate
+from naogait.gait.units import ANGLE_FIELDS, LENGTH_FIELDS
 from naogait.kinematics.joints import gait_joints
+from naogait.kinematics.summary import joints_csv
 from tests.gait.strategies import gait_params
 
 TOL_LENGTH, TOL_ANGLE, TOL_TIME = 0.5e-3, math.radians(0.2), 1e-3
@@ -41,8 +43,8 @@ def assert_recovered(truth: GaitParams, found: GaitParams) -> None:
             for i in stages:
                 assert abs(a.values()[i] - b.values()[i]) < tol, (f.name, i, a, b)
         elif isinstance(a, float):
-            if f.name == "T2" and truth.ns == 2 and truth.dx_p < 1e-6:
-                continue  # no cruise and no advance: T2 has no effect at all
+            if f.name == "T2" and truth.ns == 2:
+                continue  # a two-step walk has no cruise step: T2 does not enter the laws
             assert abs(a - b) < tol, (f.name, a, b)
         else:
             assert a == b, (f.name, a, b)
@@ -67,18 +69,18 @@ def test_round_trip_from_poses(p: GaitParams) -> None:
 @pytest.mark.parametrize("name", ["elementary", "aldebaran", "double-support"])
 def test_round_trip_through_joints_and_csv(name: str, tmp_path: Path) -> None:
     """generate -> coupled IK -> CSV (as recorded from ALMemory) -> identify."""
-    params, _ = load_gait(name)
+    params = load(name).params
     jt = gait_joints(generate(params))
     path = tmp_path / "joints.csv"
     path.write_text(joints_csv(jt))
-    t, q = read_joints_csv(str(path))
-    result = identify_joints(t, q, free_foot_yaw=params.free_foot_yaw)
+    rec = read_recording(path)
+    result = identify_joints(rec.t, rec.q, free_foot_yaw=params.free_foot_yaw)
     assert_recovered(params, result.params)
 
 
 def test_world_poses_from_joints_are_exact() -> None:
     """FK + support chaining rebuilds the gait's world poses (1e-12 m)."""
-    tr = generate(load_gait("oscillating")[0])
+    tr = generate(load("oscillating").params)
     jt = gait_joints(tr)
     obs = poses_from_joints(jt.t, jt.q)
     assert np.abs(obs.pelvis_pos - tr.pelvis.pos).max() < 1e-12
@@ -89,7 +91,7 @@ def test_world_poses_from_joints_are_exact() -> None:
 def test_standing_still_is_not_a_walk() -> None:
     t = np.linspace(0.0, 1.0, 101)
     q = np.zeros((101, 24))
-    with pytest.raises(NaogaitError, match="swing"):
+    with pytest.raises(NaogaitError, match="steps = 0: found in the recording"):
         identify_joints(t, q)
 
 
@@ -115,8 +117,8 @@ def test_sub_millimetre_lifts_are_not_steps() -> None:
 def test_bad_recordings(tmp_path: Path) -> None:
     f = tmp_path / "r.csv"
     f.write_text("time,LHipPitch\n0,0\n0.01,0\n")
-    with pytest.raises(ParameterError, match="misses the leg joints LHipYawPitch"):
-        read_joints_csv(str(f))
+    with pytest.raises(RecordingError, match="misses the joint angles LHipYawPitch"):
+        read_recording(f).require("joints")
     f.write_text("stamp,LHipPitch\n0,0\n")
-    with pytest.raises(ParameterError, match="time"):
-        read_joints_csv(str(f))
+    with pytest.raises(RecordingError, match="time"):
+        read_recording(f)

@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 
-from naogait.errors import ParameterError
+from naogait.errors import GaitFileError, InfeasibleGaitError, ParameterError
 from naogait.gait import feasibility
-from naogait.gait.io import dump_gait, load_gait_file, params_from_dict
+from naogait.gait.io import dump_gait, load_spec, params_from_dict, spec_from_dict
 from naogait.gait.params import GaitParams, Staged
-from naogait.gait.presets import PRESETS, load_gait
+from naogait.gait.presets import PRESETS, load
 from naogait.gait.trajectory import generate
 from tests.gait.strategies import gait_params
 
@@ -65,9 +65,17 @@ def test_too_high_pelvis_names_z_pini() -> None:
         feasibility.check(generate(GaitParams(z_pini=0.30)))
 
 
-def test_foot_rotation_into_the_floor_names_dz_f() -> None:
+def test_foot_rotation_into_the_floor_names_the_rotation() -> None:
+    """A 17 deg foot pitch with a 2 mm lift digs a sole corner 25.5 mm into the floor: the
+    pitch is named (no lift of the default 15 mm clears it)."""
     p = GaitParams(dz_f=Staged(0.002, 0.002, 0.002), dmu_f=Staged(0.3, 0.3, 0.3))
-    with pytest.raises(ParameterError, match="dz_f"):
+    with pytest.raises(InfeasibleGaitError, match=r"^dmu_f = 0.3: a sole corner goes 25.5"):
+        feasibility.check(generate(p))
+
+
+def test_too_low_lift_for_a_small_rotation_names_the_lift() -> None:
+    p = GaitParams(dz_f=Staged(0.001, 0.001, 0.001), dmu_f=Staged(0.05, 0.05, 0.05))
+    with pytest.raises(InfeasibleGaitError, match=r"^dz_f"):
         feasibility.check(generate(p))
 
 
@@ -83,22 +91,27 @@ def test_unknown_and_malformed_keys_in_files() -> None:
 
 
 def test_bad_files(tmp_path: Path) -> None:
-    with pytest.raises(ParameterError, match="does not exist"):
-        load_gait_file(tmp_path / "missing.toml")
+    with pytest.raises(GaitFileError, match="does not exist"):
+        load_spec(tmp_path / "missing.toml")
     bad = tmp_path / "bad.toml"
     bad.write_text("ns = [")
-    with pytest.raises(ParameterError, match="not valid TOML"):
-        load_gait_file(bad)
+    with pytest.raises(GaitFileError, match="not valid TOML"):
+        load_spec(bad)
     with pytest.raises(ParameterError, match="valid presets: elementary"):
-        load_gait("walk-fast")
+        load("walk-fast")
+
+
+def _partial(data: dict) -> GaitParams:
+    """A gait file that names some parameters and inherits the others."""
+    return spec_from_dict({"base": "aldebaran", **data}, "test.toml").params
 
 
 def test_thesis_units_convert_to_si() -> None:
-    p = params_from_dict({"dx_p": 50, "mu_pini": 10, "dy_p": {"start": 1, "cruise": 2, "stop": 3}})
+    p = _partial({"dx_p": 50, "mu_pini": 10, "dy_p": {"start": 1, "cruise": 2, "stop": 3}})
     assert p.dx_p == pytest.approx(0.05, rel=1e-15)
     assert p.mu_pini == pytest.approx(math.radians(10), rel=1e-15)
     assert p.dy_p == Staged(0.001, 0.002, 0.003)
-    assert params_from_dict({"units": "si", "dx_p": 0.05}).dx_p == 0.05
+    assert _partial({"units": "si", "dx_p": 0.05}).dx_p == 0.05
 
 
 @settings(max_examples=50, deadline=None)
@@ -123,7 +136,8 @@ def test_each_preset_loads_samples_is_feasible_and_plots(name: str, tmp_path: Pa
     from naogait.report.figures import save
     from naogait.report.gait_figures import gait_figure
 
-    params, meta = load_gait(name)
+    spec = load(name)
+    params, meta = spec.params, {"name": spec.name}
     assert meta["name"] == name
     traj = generate(params)
     feasibility.check(traj)
@@ -133,7 +147,7 @@ def test_each_preset_loads_samples_is_feasible_and_plots(name: str, tmp_path: Pa
 
 
 def test_chapter_7_gaits_walk_one_metre_in_the_same_time() -> None:
-    gaits = {n: load_gait(n)[0] for n in ("aldebaran", "double-support", "optimized")}
+    gaits = {n: load(n).params for n in ("aldebaran", "double-support", "optimized")}
     assert {round(g.distance, 6) for g in gaits.values()} == {1.001}
     assert len({g.duration for g in gaits.values()}) == 1
     assert gaits["aldebaran"].Td == 0.0 and gaits["double-support"].Td > 0.0

@@ -11,11 +11,12 @@ import pytest
 from scipy.optimize import minimize
 from scipy.spatial.transform import Rotation
 
-from naogait.gait.presets import load_gait
-from naogait.gait.trajectory import bryant_angles, generate
+from naogait.gait.presets import load
+from naogait.gait.trajectory import generate
 from naogait.kinematics.coupled_ik import solve_coupled
 from naogait.kinematics.joints import gait_joints
 from naogait.kinematics.leg_ik import leg_fk
+from naogait.spatial import bryant_angles
 from tests.kinematics.test_leg_ik import _random_leg
 
 
@@ -73,7 +74,7 @@ def test_agrees_with_a_general_constrained_solver() -> None:
 
 
 def test_elementary_gait_is_reproduced_exactly() -> None:
-    params, _ = load_gait("elementary")
+    params = load("elementary").params
     jt = gait_joints(generate(params))
     assert jt.ik.converged.all()
     assert np.sqrt(jt.ik.residual.max()) < 1e-6  # rad
@@ -82,7 +83,7 @@ def test_elementary_gait_is_reproduced_exactly() -> None:
 
 @pytest.mark.parametrize("name", ["oscillating", "aldebaran", "double-support", "optimized"])
 def test_every_preset_solves_within_limits(name: str) -> None:
-    params, _ = load_gait(name)
+    params = load(name).params
     jt = gait_joints(generate(params), arm_amplitude=0.1)
     assert jt.ik.converged.all()
     assert not jt.violations, jt.violations[:3]
@@ -91,7 +92,7 @@ def test_every_preset_solves_within_limits(name: str) -> None:
 
 def test_oscillating_gait_needs_the_coupling() -> None:
     """Pelvis roll + foot pitch: the 12-DOF solution would need two HipYawPitch angles."""
-    jt = gait_joints(generate(load_gait("oscillating")[0]))
+    jt = gait_joints(generate(load("oscillating").params))
     assert np.abs(jt.ik.hyp_mismatch).max() > 1e-3
     assert 0 < jt.ik.residual.max() < np.radians(1.0) ** 2
 
@@ -100,7 +101,7 @@ def test_joint_trajectory_reproduces_the_gait_poses() -> None:
     """FK of the solved joints gives the gait's pelvis and support foot exactly (1e-9 m)."""
     from naogait.model import fk
 
-    traj = generate(load_gait("double-support")[0])
+    traj = generate(load("double-support").params)
     jt = gait_joints(traj)
     for side in ("left", "right"):
         on = jt.support_left if side == "left" else ~jt.support_left

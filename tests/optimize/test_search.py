@@ -9,13 +9,13 @@ import pytest
 
 from naogait.cli.main import main
 from naogait.gait.params import Staged
-from naogait.gait.presets import load_gait
+from naogait.gait.presets import load
 from naogait.optimize.search import search
 from naogait.sim.config import SimConfig
 
 
 def test_search_resumes_from_its_results_file(tmp_path: Path) -> None:
-    base = load_gait("double-support")[0].replace(ns=5)
+    base = load("double-support").params.replace(ns=5)
     f = tmp_path / "r.jsonl"
     first = search(base, ("dz_f",), [(18.0, 26.0)], budget=8, results=f, progress=lambda _: None)
     lines = f.read_text().splitlines()
@@ -55,7 +55,7 @@ def test_optimize_and_sensitivity_cli(capsys: pytest.CaptureFixture[str], tmp_pa
 
 
 def test_search_over_any_parameter_within_its_budget(tmp_path: Path) -> None:
-    base = load_gait("double-support")[0].replace(ns=5)
+    base = load("double-support").params.replace(ns=5)
     res = search(
         base, ("dy_p", "T2"), [(30.0, 50.0), (0.45, 0.55)], budget=12, progress=lambda _: None
     )

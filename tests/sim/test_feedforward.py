@@ -11,7 +11,7 @@ from naogait.dynamics.load_split import left_share
 from naogait.dynamics.newton_euler import inverse_dynamics
 from naogait.dynamics.zmp import zmp_from_wrench
 from naogait.gait.params import Staged
-from naogait.gait.presets import load_gait
+from naogait.gait.presets import load
 from naogait.gait.trajectory import generate
 from naogait.kinematics.joints import JointTrajectory, gait_joints
 from naogait.model import constants as c
@@ -29,7 +29,7 @@ def _share(jt: JointTrajectory) -> np.ndarray:
 
 @pytest.fixture(scope="module")
 def walk() -> tuple[object, JointTrajectory]:
-    traj = generate(load_gait("aldebaran")[0].replace(ns=6))
+    traj = generate(load("aldebaran").params.replace(ns=6))
     return traj, gait_joints(traj)
 
 
@@ -69,7 +69,7 @@ def test_the_robot_takes_the_commanded_split() -> None:
     """Holding double-support postures of a walk in MuJoCo: with the feedforward the measured
     share of the weight on the left foot equals the commanded one within 0.04 (measured
     0.007-0.034); without it the split stays near 1/2 (error measured 0.21-0.46)."""
-    p = load_gait("double-support")[0].replace(dy_p=Staged(0.04, 0.08, 0.04), ns=5)
+    p = load("double-support").params.replace(dy_p=Staged(0.04, 0.08, 0.04), ns=5)
     jt = gait_joints(generate(p))
     n = 150
     z = np.zeros((n, c.N_JOINTS))

@@ -8,13 +8,13 @@ import pytest
 from naogait.dynamics.newton_euler import inverse_dynamics
 from naogait.dynamics.zmp import zmp_from_wrench
 from naogait.gait.params import GaitParams, Staged
-from naogait.gait.presets import load_gait
+from naogait.gait.presets import load
 from naogait.gait.trajectory import generate
 from naogait.kinematics.joints import gait_joints
 from naogait.model import constants as c
 from naogait.model.inertial import TOTAL_MASS
 from naogait.sim.playback import simulate, simulate_batch
-from naogait.sim.result import _rot
+from naogait.spatial import quat_to_matrix
 
 WEIGHT = TOTAL_MASS * c.GRAVITY
 
@@ -27,7 +27,7 @@ def slowed(p: GaitParams, k: float) -> GaitParams:
 
 @pytest.fixture(scope="module")
 def standing():
-    p = load_gait("double-support")[0].replace(
+    p = load("double-support").params.replace(
         ns=2, dx_p=0.0, T_before=2.0, dy_p=Staged(0.0, 0.0, 0.0)
     )
     return simulate(gait_joints(generate(p)))
@@ -44,7 +44,7 @@ def test_standing_cop_equals_the_model_zmp(standing) -> None:
     on the simulated sole pose, to 2 mm."""
     quiet = np.flatnonzero(standing.t < 1.5)[::10]
     T = np.tile(np.eye(4), (len(quiet), 1, 1))
-    T[:, :3, :3] = _rot(standing.sole_quat[quiet, 1])
+    T[:, :3, :3] = quat_to_matrix(standing.sole_quat[quiet, 1])
     T[:, :3, 3] = standing.sole_pos[quiet, 1]
     z = np.zeros((len(quiet), c.N_JOINTS))
     res = inverse_dynamics(standing.q[quiet], z, z, np.zeros(len(quiet), bool), T)
@@ -53,14 +53,14 @@ def test_standing_cop_equals_the_model_zmp(standing) -> None:
 
 
 def test_identical_inputs_give_bit_identical_results() -> None:
-    jt = gait_joints(generate(load_gait("oscillating")[0]))
+    jt = gait_joints(generate(load("oscillating").params))
     a, b = simulate(jt), simulate(jt)
     for name in ("fsr", "zmp_contact", "torso_pos", "q"):
         assert np.array_equal(getattr(a, name), getattr(b, name))
 
 
 def test_batch_on_two_threads_equals_single_runs() -> None:
-    jts = [gait_joints(generate(load_gait(n)[0])) for n in ("oscillating", "elementary")]
+    jts = [gait_joints(generate(load(n).params)) for n in ("oscillating", "elementary")]
     batch = simulate_batch(jts, threads=2)
     for jt, r in zip(jts, batch, strict=True):
         single = simulate(jt)
@@ -73,7 +73,7 @@ def test_presets_walk_or_fall_as_reported() -> None:
     (0.999-1.000 m, lateral deviation 0.7-1.3 mm); the elementary gait (no lateral sway)
     falls sideways at 1.4 s."""
     names = ("aldebaran", "double-support", "optimized", "elementary")
-    runs = simulate_batch([gait_joints(generate(load_gait(n)[0])) for n in names], threads=2)
+    runs = simulate_batch([gait_joints(generate(load(n).params)) for n in names], threads=2)
     for r in runs[:3]:
         assert not r.fell and r.distance > 0.95
         assert abs(r.lateral_deviation) < 0.02
@@ -88,7 +88,7 @@ def test_slowed_gait_zmp_follows_the_model() -> None:
     from naogait.dynamics.gait_dynamics import gait_dynamics
     from naogait.sim.config import SimConfig
 
-    p = load_gait("double-support")[0].replace(dy_p=Staged(0.04, 0.08, 0.04), ns=5)
+    p = load("double-support").params.replace(dy_p=Staged(0.04, 0.08, 0.04), ns=5)
     traj = generate(slowed(p, 4.0))
     jt = gait_joints(traj)
     d = gait_dynamics(traj, jt)
@@ -144,7 +144,7 @@ def test_slowed_gaits_follow_the_model_over_a_grid() -> None:
     from naogait.dynamics.gait_dynamics import gait_dynamics
     from naogait.stability.evaluate import zmp_rms_from_model
 
-    base = load_gait("double-support")[0]
+    base = load("double-support").params
     jobs = []
     for k, sway, dx in itertools.product((3.0, 4.0, 6.0), (0.035, 0.04, 0.05), (0.03, 0.05, 0.07)):
         p = base.replace(dy_p=Staged(sway, 2 * sway, sway), ns=5, dx_p=dx)

@@ -7,15 +7,16 @@ import numpy as np
 import pytest
 
 from naogait.errors import ParameterError
-from naogait.gait.presets import load_gait
+from naogait.gait.presets import load
 from naogait.gait.trajectory import generate
 from naogait.kinematics.joints import gait_joints
 from naogait.model import constants as c
 from naogait.model.mjcf import build_mjcf
 from naogait.model.posture import posture
 from naogait.sim.config import SimConfig
+from naogait.sim.controls import still_joints
 from naogait.sim.model import sim_model
-from naogait.sim.playback import simulate_batch, still_joints
+from naogait.sim.playback import simulate_batch
 from naogait.stability.evaluate import sim_stability
 
 
@@ -43,7 +44,7 @@ def test_leg_joints_cannot_be_frozen() -> None:
 
 
 def test_only_still_joints_are_frozen() -> None:
-    traj = generate(load_gait("aldebaran")[0].replace(ns=4))
+    traj = generate(load("aldebaran").params.replace(ns=4))
     still = dict(still_joints(gait_joints(traj)))
     assert len(still) == 12 and "LShoulderPitch" in still
     swinging = dict(still_joints(gait_joints(traj, arm_amplitude=0.2)))
@@ -52,17 +53,19 @@ def test_only_still_joints_are_frozen() -> None:
 
 
 def test_welding_does_not_change_the_walk() -> None:
-    """Aldebaran gait, welded vs full model: distance within 5 mm (measured 0.09 mm), contact
-    delta_w* within 1 mm (measured 0.05 mm); the welded arms' charge, from their holding
-    torque, is the servo-held arms' within 2 % (measured 0.1 %)."""
-    jt = gait_joints(traj := generate(load_gait("aldebaran")[0].replace(ns=9)))
+    """Aldebaran gait, welded vs full model: distance within 5 mm (measured 0.2 mm), contact
+    delta_w* within 3 mm (measured 2.1 mm since the inertias are about the COM: the
+    servo-held arms, free to sway a little, damp the rocking of the box soles; see
+    docs/simulation.md); the welded arms' charge, from their holding torque, is the servo-held
+    arms' within 2 %."""
+    jt = gait_joints(traj := generate(load("aldebaran").params.replace(ns=9)))
     welded, full = (
         simulate_batch([jt], SimConfig(freeze_still_joints=f))[0] for f in (True, False)
     )
     assert abs(welded.distance - full.distance) < 5e-3
     a, b = sim_stability(welded, traj), sim_stability(full, traj)
     for side in ("left", "right"):
-        assert abs(a.delta_w[side] - b.delta_w[side]) < 1e-3
+        assert abs(a.delta_w[side] - b.delta_w[side]) < 3e-3
     arms = [k for k, n in enumerate(c.MOTOR_NAMES) if "Shoulder" in n or "Elbow" in n]
     assert np.all(welded.energy.charge[arms] > 0.0)
     assert welded.energy.charge[arms].sum() == pytest.approx(

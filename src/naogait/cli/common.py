@@ -1,23 +1,49 @@
-"""Shared CLI plumbing: one-line errors, JSON output, joint-angle and servo arguments."""
+"""Shared CLI plumbing: one-line errors, JSON output, and the arguments several verbs take
+(gait, posture, simulation settings, threads, output folders)."""
 
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
-from typing import Any, NoReturn
+from pathlib import Path
+from typing import NoReturn
 
 import numpy as np
 
-from naogait.errors import NaogaitError
+from naogait.errors import NaogaitError, ParameterError
+from naogait.files import to_json
+from naogait.gait.presets import PRESETS
 from naogait.model import constants as c
 from naogait.model.posture import from_dict, posture
-from naogait.sim.config import SimConfig
+from naogait.sim.config import SimConfig, load_sim_config
+
+__all__ = [
+    "Interrupted",
+    "Parser",
+    "UsageError",
+    "add_gait_arg",
+    "add_posture_args",
+    "add_sim_args",
+    "add_threads",
+    "fail",
+    "finite_float",
+    "output_dir",
+    "parse_triple",
+    "posture_from_args",
+    "sim_config",
+    "to_json",
+    "warn",
+    "write_dir",
+]
 
 
 class UsageError(NaogaitError):
     """A malformed command line."""
+
+
+class Interrupted(NaogaitError):
+    """The user interrupted a verb (Ctrl-C); the message says what was kept."""
 
 
 class Parser(argparse.ArgumentParser):
@@ -28,23 +54,9 @@ class Parser(argparse.ArgumentParser):
         raise UsageError(f"{where + ': ' if where else ''}{message} (see --help)")
 
 
-def _finite(obj: Any) -> Any:
-    if isinstance(obj, float) and not math.isfinite(obj):
-        raise ValueError(f"refusing to write a non-finite number ({obj}) to JSON")
-    if isinstance(obj, dict):
-        return {k: _finite(v) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [_finite(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return _finite(obj.tolist())
-    if isinstance(obj, np.floating | np.integer):
-        return _finite(obj.item())
-    return obj
-
-
-def to_json(obj: Any) -> str:
-    """JSON text of ``obj`` (numpy arrays as lists); NaN or inf are a bug, never written."""
-    return json.dumps(_finite(obj), indent=2, allow_nan=False)
+def add_gait_arg(p: argparse.ArgumentParser, name: str = "gait") -> None:
+    """The positional GAIT: a preset or a gait/plan file."""
+    p.add_argument(name, help=f"preset ({', '.join(PRESETS)}) or a .toml gait or plan file")
 
 
 def add_posture_args(p: argparse.ArgumentParser) -> None:
@@ -79,14 +91,24 @@ def posture_from_args(args: argparse.Namespace) -> np.ndarray:
     return q
 
 
-def fail(message: str) -> int:
-    """Print the one-line error and return exit code 2."""
+def fail(message: str, code: int = 2) -> int:
+    """Print the one-line error and return the exit code (2: user error)."""
     print(f"naogait: error: {message}", file=sys.stderr)
-    return 2
+    return code
 
 
-def add_servo_args(p: argparse.ArgumentParser) -> None:
-    """--no-feedforward: simulate with pure PD servos."""
+def warn(message: str) -> None:
+    """A one-line warning on stderr."""
+    print(f"naogait: warning: {message}", file=sys.stderr)
+
+
+def add_sim_args(p: argparse.ArgumentParser) -> None:
+    """--sim-config FILE.toml and --no-feedforward: the simulation settings."""
+    p.add_argument(
+        "--sim-config",
+        metavar="TOML",
+        help="simulation settings (servo gains, motors, timestep ...; docs/simulation.md)",
+    )
     p.add_argument(
         "--no-feedforward",
         action="store_true",
@@ -95,5 +117,56 @@ def add_servo_args(p: argparse.ArgumentParser) -> None:
 
 
 def sim_config(args: argparse.Namespace) -> SimConfig:
-    """The simulation settings the servo arguments ask for."""
-    return SimConfig(feedforward=not args.no_feedforward)
+    """The simulation settings the arguments ask for (file, then --no-feedforward)."""
+    cfg = load_sim_config(args.sim_config) if getattr(args, "sim_config", None) else SimConfig()
+    if getattr(args, "no_feedforward", False):
+        cfg = cfg.replace(feedforward=False)
+    return cfg
+
+
+def add_threads(p: argparse.ArgumentParser, default: int = 2) -> None:
+    p.add_argument("--threads", type=int, default=default, help="parallel simulations")
+
+
+def finite_float(text: str) -> float:
+    """argparse type: a finite float."""
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not math.isfinite(x):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
+    return x
+
+
+def output_dir(path: str, force: bool = True, what: str = "output directory") -> Path:
+    """A folder to write into: created if missing (its parent must exist); an existing
+    non-empty folder needs ``force``."""
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise ParameterError(what, path, "exists and is not a directory")
+    if not p.exists():
+        if not p.parent.is_dir():
+            raise ParameterError(what, path, "its parent directory does not exist")
+        return p
+    if not force and any(p.iterdir()):
+        raise ParameterError(what, path, "exists and is not empty (--force to overwrite)")
+    return p
+
+
+def write_dir(path: Path) -> Path:
+    """Create an output folder checked by :func:`output_dir`."""
+    path.mkdir(exist_ok=True)
+    return path
+
+
+def parse_triple(text: str, what: str) -> tuple[float, float, float]:
+    """``X,Y,Z`` -> three finite floats."""
+    parts = text.split(",")
+    if len(parts) != 3:
+        raise UsageError(f"{what} expects three comma-separated numbers, got {text!r}")
+    try:
+        vals = tuple(finite_float(x) for x in parts)
+    except argparse.ArgumentTypeError as exc:
+        raise UsageError(f"{what}: {exc}") from None
+    return vals  # type: ignore[return-value]

@@ -10,19 +10,16 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-import mujoco
 import numpy as np
 
-from naogait.cli.common import to_json
-from naogait.cli.compare_cmd import DEFAULT_GAITS, compare, print_table
-from naogait.cli.model_cmd import summary
+from naogait.cli.common import output_dir, to_json, write_dir
 from naogait.files import write_atomic
-from naogait.model import fk
 from naogait.model.mjcf import build_mjcf
 from naogait.model.posture import posture
 from naogait.model.urdf import build_urdf
-from naogait.report.compare import explanation
-from naogait.sim.model import sim_model
+from naogait.report.compare import text_table
+from naogait.report.main_job import DEFAULT_GAITS, compare, write_comparison
+from naogait.sim.checks import mdh_vs_mujoco, model_summary
 from naogait.sim.stand import stand
 
 
@@ -33,46 +30,21 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.set_defaults(run=run)
 
 
-def _fk_check(n: int = 200, seed: int = 0) -> float:
-    """Max |MDH - MuJoCo| over n random postures, torso in the right sole frame [m or -]."""
-    from naogait.model import constants as c
-
-    sim = sim_model()
-    data = mujoco.MjData(sim.model)
-    rng = np.random.default_rng(seed)
-    q = rng.uniform(c.LOWER, c.UPPER, size=(n, c.N_JOINTS))
-    mdh = fk.leg_fk(q, "right").T_sole_torso
-    sole = sim.id(mujoco.mjtObj.mjOBJ_SITE, "r_sole")
-    err = 0.0
-    for k in range(n):
-        data.qpos[sim.qpos_idx] = q[k]
-        mujoco.mj_kinematics(sim.model, data)
-        T_ws, T_wt = np.eye(4), np.eye(4)
-        T_ws[:3, :3], T_ws[:3, 3] = data.site_xmat[sole].reshape(3, 3), data.site_xpos[sole]
-        T_wt[:3, :3] = data.xmat[sim.torso_body].reshape(3, 3)
-        T_wt[:3, 3] = data.xpos[sim.torso_body]
-        err = max(err, float(np.abs(np.linalg.solve(T_ws, T_wt) - mdh[k]).max()))
-    return err
-
-
 def run(args: argparse.Namespace) -> int:
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = write_dir(output_dir(args.out))
+    report = output_dir(args.report)
     write_atomic(out / "nao.xml", build_mjcf())
     write_atomic(out / "nao.urdf", build_urdf())
     q0 = posture("walk_init")
     standing = stand(q0, 5.0)
-    model_info = summary(q0)
-    fk_error = _fk_check()
-    report = {
+    model_info = model_summary(q0)
+    fk_error = mdh_vs_mujoco()
+    summary = {
         "model": model_info,
         "mdh_vs_mujoco_max_error": fk_error,
-        "stand_5s": {
-            "height_drift_m": standing.height_drift,
-            "max_tilt_rad": standing.max_tilt,
-        },
+        "stand_5s": {"height_drift_m": standing.height_drift, "max_tilt_rad": standing.max_tilt},
     }
-    write_atomic(out / "summary.json", to_json(report))
+    write_atomic(out / "summary.json", to_json(summary))
     print(f"naogait demo -> {out}/")
     print(
         f"  model: {out / 'nao.xml'}, {out / 'nao.urdf'} "
@@ -84,9 +56,10 @@ def run(args: argparse.Namespace) -> int:
         f"max tilt {np.degrees(standing.max_tilt):.2f} deg"
     )
     print(f"  summary: {out / 'summary.json'}")
-    print("naogait compare (thesis chapter 7): aldebaran, double-support, optimized")
-    rows = compare(list(DEFAULT_GAITS), args.report, threads=2)
-    print_table(rows)
-    print(explanation(rows))
+    print(f"naogait compare (thesis chapter 7): {', '.join(DEFAULT_GAITS)}")
+    result = compare(DEFAULT_GAITS)
+    write_comparison(result, report)
+    print(text_table(result.rows))
+    print(result.explanation)
     print(f"  report: {Path(args.report) / 'index.html'}")
     return 0

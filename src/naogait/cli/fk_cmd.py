@@ -8,6 +8,7 @@ import numpy as np
 
 from naogait.cli.common import add_posture_args, posture_from_args, to_json
 from naogait.model import fk
+from naogait.spatial import rpy
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -40,20 +41,9 @@ def run(args: argparse.Namespace) -> int:
     print(f"support sole: {args.support} (positions in mm)")
     for name, T in frames.items():
         p = T[:3, 3] * 1e3
-        rpy = np.degrees(_rpy(T[:3, :3]))
+        a = np.degrees(rpy(T[:3, :3]))
         print(
             f"  {name:18s} xyz ({p[0]:8.2f}, {p[1]:8.2f}, {p[2]:8.2f})  "
-            f"rpy ({rpy[0]:7.2f}, {rpy[1]:7.2f}, {rpy[2]:7.2f}) deg"
+            f"rpy ({a[0]:7.2f}, {a[1]:7.2f}, {a[2]:7.2f}) deg"
         )
     return 0
-
-
-def _rpy(R: np.ndarray) -> np.ndarray:
-    """Roll, pitch, yaw [rad] of R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    return np.array(
-        [
-            np.arctan2(R[2, 1], R[2, 2]),
-            np.arcsin(np.clip(-R[2, 0], -1.0, 1.0)),
-            np.arctan2(R[1, 0], R[0, 0]),
-        ]
-    )

@@ -7,16 +7,21 @@ import argparse
 import numpy as np
 
 from naogait.cli.common import to_json
-from naogait.cli.gait_cmd import params_table
+from naogait.export.recordings import read_recording
 from naogait.files import write_atomic
 from naogait.gait.identify import identify_joints
 from naogait.gait.io import dump_gait
-from naogait.gait.observe import LIFT_THRESHOLD, read_joints_csv
+from naogait.gait.observe import LIFT_THRESHOLD
+from naogait.gait.summary import params_table
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p = sub.add_parser("identify", help="fit the cycloidal gait parameters to joint recordings")
-    p.add_argument("recording", help="CSV: a time column [s] and NAOqi joint columns [rad]")
+    p.add_argument(
+        "recording",
+        help="CSV: a time column [s] and the leg joints' angles [rad] (joint names or ALMemory "
+        "Position keys, e.g. the exported script's recording.csv)",
+    )
     p.add_argument("-o", "--output", metavar="TOML", help="write the identified gait here")
     p.add_argument("--name", default="identified", help="gait name written in the file")
     p.add_argument(
@@ -36,25 +41,30 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
 
 
 def run(args: argparse.Namespace) -> int:
-    t, q = read_joints_csv(args.recording)
-    result = identify_joints(t, q, args.lift_threshold * 1e-3, args.free_foot_yaw)
-    if args.output:
-        write_atomic(
-            args.output, dump_gait(result.params, args.name, f"identified from {args.recording}")
-        )
+    from naogait.errors import ParameterError
+
+    if not 0.0 < args.lift_threshold < 50.0:
+        raise ParameterError("--lift-threshold", args.lift_threshold, "must be in (0, 50) mm")
+    rec = read_recording(args.recording)
+    rec.require("joints")
+    result = identify_joints(rec.t, rec.q, args.lift_threshold * 1e-3, args.free_foot_yaw)
+    text = dump_gait(result.params, args.name, f"identified from {args.recording}")
     info = {
-        "samples": len(t),
+        "samples": len(rec.t),
         "steps": result.params.ns,
         "first_swing": result.params.first_swing,
         "fit_rms_position_m": result.rms_position,
         "fit_rms_angle_rad": result.rms_angle,
         "parameters": params_table(result.params),
     }
+    json_text = to_json(info)  # refuses non-finite numbers before anything is written
+    if args.output:
+        write_atomic(args.output, text)
     if args.json:
-        print(to_json(info))
+        print(json_text)
         return 0
     print(
-        f"identified {result.params.ns} steps from {len(t)} samples "
+        f"identified {result.params.ns} steps from {len(rec.t)} samples "
         f"(first swing: {result.params.first_swing})"
     )
     print(

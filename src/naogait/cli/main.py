@@ -1,16 +1,19 @@
 """The ``naogait`` command line: ``main(argv)`` is testable; the console script is
 :func:`naogait.cli.entry.entry`.
 
-User errors (bad arguments, unknown joints, out-of-range values, unwritable outputs) print one
-line ``naogait: error: ...`` on stderr and exit with code 2, never a traceback.
+User errors (bad arguments, unknown joints, out-of-range values, unreadable or malformed
+files, unwritable outputs) print one line ``naogait: error: ...`` on stderr and exit with code
+2, never a traceback. Ctrl-C prints one line and exits with 130.
 """
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Sequence
 
 from naogait import __version__
 from naogait.cli import (
+    analyze_cmd,
     compare_cmd,
     currents_cmd,
     demo_cmd,
@@ -25,8 +28,26 @@ from naogait.cli import (
     stand_cmd,
     zmp_cmd,
 )
-from naogait.cli.common import Parser, fail
+from naogait.cli.common import Interrupted, Parser, fail
 from naogait.errors import NaogaitError
+
+#: The verb modules, in the order ``naogait --help`` lists them.
+VERBS = (
+    demo_cmd,
+    compare_cmd,
+    model_cmd,
+    fk_cmd,
+    gait_cmd,
+    joints_cmd,
+    identify_cmd,
+    zmp_cmd,
+    simulate_cmd,
+    optimize_cmd,
+    stand_cmd,
+    export_cmd,
+    analyze_cmd,
+    currents_cmd,
+)
 
 
 def build_parser() -> Parser:
@@ -37,21 +58,7 @@ def build_parser() -> Parser:
     parser.add_argument("--version", action="version", version=f"naogait {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
     sub.required = True
-    for module in (
-        compare_cmd,
-        currents_cmd,
-        demo_cmd,
-        export_cmd,
-        model_cmd,
-        fk_cmd,
-        gait_cmd,
-        joints_cmd,
-        identify_cmd,
-        optimize_cmd,
-        simulate_cmd,
-        zmp_cmd,
-        stand_cmd,
-    ):
+    for module in VERBS:
         module.add_parser(sub)
     return parser
 
@@ -62,7 +69,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = build_parser().parse_args(argv)
         code: int = args.run(args)
         return code
+    except Interrupted as exc:
+        return fail(str(exc), 130)
+    except KeyboardInterrupt:
+        return fail("interrupted", 130)
     except NaogaitError as exc:
         return fail(str(exc))
+    except BrokenPipeError:
+        raise
     except OSError as exc:
-        return fail(f"{exc.strerror or exc}: {exc.filename}" if exc.filename else str(exc))
+        where = f": {exc.filename}" if exc.filename else ""
+        return fail(f"{exc.strerror or exc}{where}")
+    except MemoryError:
+        return fail("out of memory: the problem is too large for this machine")
+    finally:
+        sys.stdout.flush()

@@ -4,16 +4,15 @@ from __future__ import annotations
 
 import argparse
 
-import mujoco
 import numpy as np
 
 from naogait.cli.common import add_posture_args, posture_from_args, to_json
 from naogait.files import write_atomic
 from naogait.model import constants as c
-from naogait.model.inertial import CORRECTIONS, TOTAL_MASS
+from naogait.model.inertial import TOTAL_MASS
 from naogait.model.mjcf import build_mjcf
 from naogait.model.urdf import build_urdf
-from naogait.sim.model import sim_model
+from naogait.sim.checks import model_summary
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -25,23 +24,6 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.set_defaults(run=run)
 
 
-def summary(q: np.ndarray) -> dict[str, object]:
-    """Mass, COM above the sole midpoint [m] and counts, at NAOqi posture q [rad]."""
-    sim = sim_model()
-    data = mujoco.MjData(sim.model)
-    sim.set_posture(data, q)
-    return {
-        "robot": "Nao V5",
-        "joints": c.N_JOINTS,
-        "motors": len(c.MOTOR_NAMES),
-        "bodies": sim.model.nbody - 1,
-        "total_mass_kg": TOTAL_MASS,
-        "com_m": data.subtree_com[sim.torso_body].copy(),
-        "torso_height_m": float(data.xpos[sim.torso_body, 2]),
-        "inertial_corrections": len(CORRECTIONS),
-    }
-
-
 def run(args: argparse.Namespace) -> int:
     q = posture_from_args(args)
     written = []
@@ -49,7 +31,7 @@ def run(args: argparse.Namespace) -> int:
         written.append(str(write_atomic(args.mjcf, build_mjcf())))
     if args.urdf:
         written.append(str(write_atomic(args.urdf, build_urdf())))
-    info = summary(q) | {"written": written}
+    info = model_summary(q) | {"written": written}
     if args.json:
         print(to_json(info))
     else:

@@ -7,14 +7,24 @@ from pathlib import Path
 
 import numpy as np
 
-from naogait.cli.common import UsageError, add_servo_args, sim_config, to_json
+from naogait.cli.common import (
+    Interrupted,
+    UsageError,
+    add_sim_args,
+    add_threads,
+    output_dir,
+    sim_config,
+    to_json,
+    write_dir,
+)
+from naogait.errors import ParameterError
 from naogait.files import write_atomic
 from naogait.gait.io import dump_gait
-from naogait.gait.presets import load_gait
-from naogait.optimize.objective import CANDIDATES
+from naogait.optimize.objective import CANDIDATES, check_names
 from naogait.optimize.search import DEFAULT_BOUNDS, search
 from naogait.optimize.sensitivity import sensitivity
 from naogait.optimize.thesis_method import thesis_optimisation
+from naogait.pipeline import resolve
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -34,26 +44,27 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     )
     p.add_argument(
         "--bounds",
-        default="",
+        default=None,
         help="de: low:high per parameter in thesis units, comma-separated (e.g. 30:60,15:30)",
     )
-    p.add_argument("--budget", type=int, default=30, help="simulated walks (de)")
-    p.add_argument("--threads", type=int, default=2, help="parallel simulations")
+    p.add_argument("--budget", type=int, default=None, help="simulated walks (de; default 30)")
+    p.add_argument("--seed", type=int, default=0, help="random seed (de)")
+    add_threads(p)
     p.add_argument("--out", default="optimize", help="output directory")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
-    add_servo_args(p)
+    add_sim_args(p)
     p.set_defaults(run=run)
     s = sub.add_parser("sensitivity", help="rank the chapter-7 candidates by their effect")
     s.add_argument("--gait", default="double-support", help="base gait (preset or .toml)")
-    s.add_argument("--threads", type=int, default=2, help="parallel simulations")
+    add_threads(s)
     s.add_argument("--plot", metavar="PNG", help="write the ranking figure")
     s.add_argument("--no-pairs", action="store_true", help="one at a time only")
     s.add_argument("--json", action="store_true", help="print the result as JSON")
-    add_servo_args(s)
+    add_sim_args(s)
     s.set_defaults(run=run_sensitivity)
 
 
-def _bounds(text: str, names: tuple[str, ...]) -> list[tuple[float, float]]:
+def _bounds(text: str | None, names: tuple[str, ...]) -> list[tuple[float, float]]:
     if not text:
         missing = [n for n in names if n not in DEFAULT_BOUNDS]
         if missing:
@@ -75,16 +86,23 @@ def _bounds(text: str, names: tuple[str, ...]) -> list[tuple[float, float]]:
 
 
 def run(args: argparse.Namespace) -> int:
-    base, _ = load_gait(args.gait)
-    names = tuple(n.strip() for n in args.params.split(",") if n.strip())
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    base = resolve(args.gait).params
+    names = check_names(tuple(n.strip() for n in args.params.split(",") if n.strip()))
+    cfg = sim_config(args)
+    out = output_dir(args.out)
     if args.method == "paraboloid":
         if len(names) != 2:
             raise UsageError("--method paraboloid needs exactly two --params")
-        res = thesis_optimisation(
-            base, (names[0], names[1]), threads=args.threads, cfg=sim_config(args)
-        )
+        for opt in ("bounds", "budget"):
+            if getattr(args, opt) is not None:
+                raise UsageError(
+                    f"--{opt} is for --method de; the paraboloid uses Table 7.2's points"
+                )
+        res = thesis_optimisation(base, (names[0], names[1]), threads=args.threads, cfg=cfg)
+        best_k = int(np.argmin([e.objective for e in res.evaluations]))
+        fitted_better = res.optimum_evaluation.objective <= res.evaluations[best_k].objective
+        best = res.optimum if fitted_better else res.gaits[best_k]
+        best_eval = res.optimum_evaluation if fitted_better else res.evaluations[best_k]
         info: dict[str, object] = {
             "method": "paraboloid",
             "params": names,
@@ -92,30 +110,42 @@ def run(args: argparse.Namespace) -> int:
             "objectives_mm": [e.objective for e in res.evaluations],
             "b": res.fit.b,
             "f_eps": res.fit.f_eps,
-            "optimum": res.fit.optimum,
-            "optimum_objective_mm": res.optimum_evaluation.objective,
-            "optimum_fell": res.optimum_evaluation.fell,
+            "fitted_optimum": res.fit.optimum,
+            "fitted_optimum_objective_mm": res.optimum_evaluation.objective,
+            "fitted_optimum_fell": res.optimum_evaluation.fell,
+            "best_evaluated_point": res.points[best_k],
+            "best_evaluated_objective_mm": res.evaluations[best_k].objective,
+            "written": "fitted optimum" if fitted_better else "best evaluated point",
         }
-        best = res.optimum
     else:
+        budget = 30 if args.budget is None else args.budget
         bounds = _bounds(args.bounds, names)
-        sr = search(
-            base,
-            names,
-            bounds,
-            args.budget,
-            args.threads,
-            out / "results.jsonl",
-            cfg=sim_config(args),
-        )
+        write_dir(out)
+        try:
+            sr = search(
+                base, names, bounds, budget, args.threads, out / "results.jsonl", args.seed, cfg=cfg
+            )
+        except KeyboardInterrupt:
+            raise Interrupted(
+                f"interrupted; every simulated walk so far is kept in {out / 'results.jsonl'} "
+                "(run again to resume)"
+            ) from None
+        best, best_eval = sr.best_params, sr.best
         info = {
             "method": "de",
             "params": names,
             "best_x": sr.best_x,
             "best_objective_mm": sr.best.objective,
             "simulated": sr.evaluations,
+            "written": "best evaluated point",
         }
-        best = sr.best_params
+    if best_eval.fell:
+        raise ParameterError(
+            "--gait",
+            args.gait,
+            "every evaluated gait fell (or could not be generated): no best gait written",
+        )
+    write_dir(out)
     write_atomic(
         out / "best.toml",
         dump_gait(best, "optimized-search", f"{args.method} over {', '.join(names)}"),
@@ -126,23 +156,19 @@ def run(args: argparse.Namespace) -> int:
     else:
         for k, v in info.items():
             print(f"{k}: {np.round(v, 4).tolist() if isinstance(v, np.ndarray) else v}")
-        print(f"best gait: {out / 'best.toml'}")
+        print(f"best gait ({info['written']}): {Path(out) / 'best.toml'}")
     return 0
 
 
 def run_sensitivity(args: argparse.Namespace) -> int:
-    base, _ = load_gait(args.gait)
+    base = resolve(args.gait).params
     res = sensitivity(base, threads=args.threads, pairs=not args.no_pairs, cfg=sim_config(args))
     ranking = res.ranking()
     if args.plot:
-        from naogait.report.figures import new_figure, save
+        from naogait.report.figures import save
+        from naogait.report.optimize_figures import sensitivity_figure
 
-        fig = new_figure(7.0, 4.0)
-        ax = fig.add_subplot(1, 1, 1)
-        ax.bar([n for n, _ in ranking], [v for _, v in ranking])
-        ax.set_ylabel("change of mean delta_w* [mm]")
-        ax.set_title("sensitivity of the stability index (thesis 7.1.2)")
-        save(fig, args.plot)
+        save(sensitivity_figure(res), args.plot)
     info = {
         "base_objective_mm": res.base.objective,
         "ranking": ranking,

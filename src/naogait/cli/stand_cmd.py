@@ -18,16 +18,14 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
 
 def run(args: argparse.Namespace) -> int:
     result = stand(posture_from_args(args), args.duration)
-    info = {
-        "duration_s": float(result.t[-1]),
-        "torso_height_start_m": float(result.torso_height[0]),
-        "torso_height_end_m": float(result.torso_height[-1]),
-        "height_drift_m": result.height_drift,
-        "max_tilt_rad": result.max_tilt,
-        "fell": result.fell,
-    }
+    info = result.summary()
     if args.json:
         print(to_json(info))
+    elif result.fell:
+        print(
+            f"FELL after {result.t_fall:.2f} s (torso tilted past "
+            f"{info['fall_tilt_rad']:.2f} rad); max tilt {result.max_tilt:.4f} rad"
+        )
     else:
         print(
             f"stood {info['duration_s']:.2f} s: torso height drift "

@@ -7,8 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from naogait.dynamics import margin, zmp
+from naogait.dynamics import margin
 from naogait.dynamics.load_split import split_torques
+from naogait.dynamics.newton_euler import GRAVITY_VECTOR
 from naogait.gait.trajectory import PHASES, GaitTrajectory
 from naogait.kinematics.joints import JointTrajectory
 from naogait.model.inertial import TOTAL_MASS
@@ -22,7 +23,8 @@ class GaitDynamics:
         t: times [s]. tau: joint torques [N m] (N, 24), with the ground wrench split between
         the feet by the ZMP (:mod:`naogait.dynamics.load_split`). force/moment: total
         ground wrench, world frame, moment about the world origin [N, N m] (N, 3).
-        zmp: ZMP from the ground wrench [m] (N, 2); zmp_centroidal: the same from the momenta.
+        zmp: ZMP from the ground wrench [m] (N, 2), floor coordinates (the world's x, y on a
+        flat floor); zmp_centroidal: the same from the momenta.
         foot_zmp: per-foot centre of pressure [m] (N, 2, 2) (index 0 left, 1 right);
         load: share of the ground wrench on each foot (N, 2), the same split (0 for an
         unloaded foot, whose foot_zmp is then its sole centroid). margin: signed distance
@@ -50,12 +52,15 @@ def gait_dynamics(
     sl = jt.support_left
     T_support = np.where(sl[:, None, None], T_sole["left"], T_sole["right"])
     tau, share, res = split_torques(jt.q, jt.qd, jt.qdd, sl, armature, T_support)
-    p = zmp.zmp_from_wrench(res.force, res.moment)
-    pc = zmp.zmp_centroidal(res.com, res.com_acc, res.hdot, TOTAL_MASS)
+    floor = traj.floor
+    Rf = None if floor.flat else floor.R_world_floor
+    p = floor.on_floor_xy(floor.zmp_from_wrench(res.force, res.moment))
+    F = TOTAL_MASS * (res.com_acc - GRAVITY_VECTOR)
+    pc = floor.on_floor_xy(floor.zmp_from_wrench(F, np.cross(res.com, F) + res.hdot))
     centres = np.stack(
         [
-            margin.sole_centroid(T_sole["left"], "left"),
-            margin.sole_centroid(T_sole["right"], "right"),
+            margin.sole_centroid(T_sole["left"], "left", Rf),
+            margin.sole_centroid(T_sole["right"], "right", Rf),
         ],
         axis=1,
     )
@@ -63,8 +68,8 @@ def gait_dynamics(
     # common offset d so that the load-weighted mean of the feet's CoPs is the ZMP
     d = p - np.einsum("nf,nfi->ni", load, centres)
     foot_zmp = np.where(load[..., None] > 0.0, centres + d[:, None], centres)
-    corners_l = margin.sole_corners(T_sole["left"], "left")
-    corners_r = margin.sole_corners(T_sole["right"], "right")
+    corners_l = margin.sole_corners(T_sole["left"], "left", Rf)
+    corners_r = margin.sole_corners(T_sole["right"], "right", Rf)
     # the support polygon: the standing sole, or the hull of both soles when both are down
     polygon = np.where(
         (traj.phase == PHASES.index("left"))[:, None, None],

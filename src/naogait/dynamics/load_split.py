@@ -30,9 +30,7 @@ DOWN_HEIGHT: Final = 5e-4
 
 def rect_distance(p: np.ndarray, side: c.Side) -> np.ndarray:
     """Distance [m] from points p (N, 2) in a sole frame to that sole's rectangle (0 inside)."""
-    x0, x1, y0, y1 = c.SOLE_RECT_LEFT
-    if side == "right":
-        y0, y1 = -y1, -y0
+    x0, x1, y0, y1 = c.sole_rect(side)
     zero = np.zeros(len(p))
     dx = np.maximum.reduce([x0 - p[:, 0], zero, p[:, 0] - x1])
     dy = np.maximum.reduce([y0 - p[:, 1], zero, p[:, 1] - y1])
@@ -81,10 +79,7 @@ def split_torques(
     sl = np.asarray(support_left, dtype=bool)
     rooted = inverse_dynamics(q, qd, qdd, sl, T_world_support, armature)
     T_left_right = fk.leg_fk(q, "left").T_sole_swing
-    p = zmp_from_wrench(rooted.force, rooted.moment)
-    if T_world_support is not None:  # into the support sole frame: R^T (p - o), R a yaw
-        o = T_world_support[:, :2, 3]
-        p = np.einsum("nji,nj->ni", T_world_support[:, :2, :2], p - o)
+    p = zmp_in_sole(rooted.force, rooted.moment, T_world_support)
     p_left = np.where(
         sl[:, None],
         p,
@@ -95,6 +90,26 @@ def split_torques(
     tau = own[:, None] * rooted.tau
     both = np.flatnonzero(own < 1.0)
     if len(both):
-        other = inverse_dynamics(q[both], qd[both], qdd[both], ~sl[both], None, armature)
+        T_other = None
+        if T_world_support is not None:  # the other sole in the world (gravity direction)
+            T_sup_other = np.where(
+                sl[both, None, None], T_left_right[both], np.linalg.inv(T_left_right[both])
+            )
+            T_other = T_world_support[both] @ T_sup_other
+        other = inverse_dynamics(q[both], qd[both], qdd[both], ~sl[both], T_other, armature)
         tau[both] += (1.0 - own[both, None]) * other.tau
     return tau, share, rooted
+
+
+def zmp_in_sole(
+    force: np.ndarray, moment: np.ndarray, T_world_sole: np.ndarray | None
+) -> np.ndarray:
+    """ZMP [m] (N, 2) on a sole's plane in that sole's frame, from the ground wrench (force
+    [N], moment about the world origin [N m], (N, 3)) and the sole's world pose (N, 4, 4)
+    (None: the sole is the world frame)."""
+    if T_world_sole is None:
+        return zmp_from_wrench(force, moment)
+    R, o = T_world_sole[:, :3, :3], T_world_sole[:, :3, 3]
+    f = np.einsum("nji,nj->ni", R, force)
+    m = np.einsum("nji,nj->ni", R, moment - np.cross(o, force))
+    return zmp_from_wrench(f, m)

@@ -12,15 +12,23 @@ import numpy as np
 from naogait.model import constants as c
 
 
-def sole_corners(T_world_sole: np.ndarray, side: c.Side) -> np.ndarray:
-    """Sole rectangle corners in the world, projected on the floor, (N, 4, 2) [m] (CCW)."""
+def sole_corners(
+    T_world_sole: np.ndarray, side: c.Side, R_world_floor: np.ndarray | None = None
+) -> np.ndarray:
+    """Sole rectangle corners in floor coordinates (the world's x, y on a flat floor;
+    ``R_world_floor`` the floor frame otherwise), (N, 4, 2) [m] (CCW)."""
     local = np.c_[c.sole_polygon(side), np.zeros(4), np.ones(4)]
-    return np.einsum("nij,kj->nki", T_world_sole, local)[:, :, :2]
+    pts = np.einsum("nij,kj->nki", T_world_sole[:, :3, :], local)
+    if R_world_floor is not None:
+        pts = pts @ R_world_floor
+    return pts[:, :, :2]
 
 
-def sole_centroid(T_world_sole: np.ndarray, side: c.Side) -> np.ndarray:
-    """Centroid of the sole rectangle in the world, floor projection, (N, 2) [m]."""
-    return sole_corners(T_world_sole, side).mean(axis=1)
+def sole_centroid(
+    T_world_sole: np.ndarray, side: c.Side, R_world_floor: np.ndarray | None = None
+) -> np.ndarray:
+    """Centroid of the sole rectangle in floor coordinates, (N, 2) [m]."""
+    return sole_corners(T_world_sole, side, R_world_floor).mean(axis=1)
 
 
 def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -13,22 +13,24 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from naogait.errors import ParameterError
-from naogait.export.naoqi import CURRENT_KEYS, FSR_KEYS, LEG_JOINTS, POSITION_KEYS
+from naogait.errors import RecordingError
+from naogait.export.recordings import Recording
 from naogait.gait.observe import LIFT_THRESHOLD, ObservedPoses, find_swings, poses_from_joints
 from naogait.gait.schedule import Schedule
-from naogait.gait.trajectory import rotation
 from naogait.model import constants as c
+from naogait.sim.energy import charge_between
+from naogait.spatial import rotation
 from naogait.stability.indices import StabilityReport, indices_for_swings
 
-_FSR_ORDER = tuple(c.FSR_NAMES["left"]) + tuple(c.FSR_NAMES["right"])
+#: The leg joints whose currents an analysis reports, in this order.
+LEG_JOINTS = c.ALL_LEG_JOINTS
 
 
 @dataclass(frozen=True)
 class Analysis:
-    """t [s]; fsr [N] (N, 8); zmp [m] (N, 2); q [rad] (N, 24); current [A] (N, 12) for
-    LEG_JOINTS; swings (side, lift-off, landing); stability; charge per step [A s] (steps, 12)
-    and per joint in total [A s] (12,)."""
+    """t [s]; fsr (N, 8); zmp [m] (N, 2); q [rad] (N, 24); current [A] (N, 12) for
+    LEG_JOINTS (zero where not recorded); swings (side, lift-off, landing); stability; charge
+    per step [A s] (steps, 12) and per joint in total [A s] (12,)."""
 
     t: np.ndarray
     fsr: np.ndarray
@@ -39,35 +41,6 @@ class Analysis:
     stability: StabilityReport
     charge_per_step: np.ndarray
     charge: np.ndarray
-
-
-def read_recording(path: str) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """(t, fsr (N, 8), q (N, 24), current (N, 12)) from a recording CSV."""
-    try:
-        data = np.genfromtxt(
-            path, delimiter=",", names=True, dtype=float, encoding="utf-8", deletechars=""
-        )
-    except (OSError, ValueError) as exc:
-        raise ParameterError("recording", path, f"cannot be read as CSV ({exc})") from None
-    names = data.dtype.names or ()
-    missing = [k for k in ("time", *FSR_KEYS, *POSITION_KEYS) if k not in names]
-    if missing:
-        raise ParameterError(
-            "recording",
-            path,
-            f"misses the columns {', '.join(missing[:3])}" + (" ..." if len(missing) > 3 else ""),
-        )
-    t = np.atleast_1d(data["time"]).astype(float)
-    fsr = np.stack([np.atleast_1d(data[k]) for k in FSR_KEYS], axis=1)
-    q = np.zeros((len(t), c.N_JOINTS))
-    for j, k in zip(LEG_JOINTS, POSITION_KEYS, strict=True):
-        q[:, c.JOINT_INDEX[j]] = np.atleast_1d(data[k])
-    current = np.stack(
-        [np.atleast_1d(data[k]) if k in names else np.zeros(len(t)) for k in CURRENT_KEYS], axis=1
-    )
-    if not (np.all(np.isfinite(fsr)) and np.all(np.isfinite(q)) and np.all(np.diff(t) > 0)):
-        raise ParameterError("recording", path, "has missing values or non-increasing times")
-    return t - t[0], fsr, q, current
 
 
 def _sole_poses(obs: ObservedPoses) -> dict[str, np.ndarray]:
@@ -91,20 +64,25 @@ def fsr_zmp(fsr: np.ndarray, soles: dict[str, np.ndarray]) -> np.ndarray:
         pts.append(np.einsum("nij,kj->nki", soles[side], local)[:, :, :2])
     p = np.concatenate(pts, axis=1)
     total = fsr.sum(axis=1, keepdims=True)
-    return np.einsum("nk,nki->ni", fsr, p) / np.maximum(total, 1e-9)
+    zmp = np.einsum("nk,nki->ni", fsr, p) / np.maximum(total, 1e-9)
+    return np.where(total > 1e-9, zmp, p.mean(axis=1))  # no load: the feet's FSR centre
 
 
 def analyze(
-    t: np.ndarray,
-    fsr: np.ndarray,
-    q: np.ndarray,
-    current: np.ndarray,
+    rec: Recording,
     lift_threshold: float = LIFT_THRESHOLD,
     schedule: Schedule | None = None,
 ) -> Analysis:
-    """Analyse a recording; with the ``schedule`` of the gait that was played (the recording
-    starts with the walk), the steps are the planned ones, otherwise they are found in the
-    recorded joint angles."""
+    """Analyse a recording (it needs the leg joints and the FSRs); with the ``schedule`` of
+    the gait that was played (the recording starts with the walk), the steps are the planned
+    ones, otherwise they are found in the recorded joint angles."""
+    rec.require("joints")
+    rec.require("fsr")
+    assert rec.fsr is not None
+    t, fsr, q = rec.t, rec.fsr, rec.q
+    if len(t) < 3:
+        raise RecordingError(rec.path, f"has {len(t)} sample(s); an analysis needs a walk")
+    current = np.stack([rec.current.get(j, np.zeros(len(t))) for j in LEG_JOINTS], axis=1)
     obs = poses_from_joints(t, q, lift_threshold)
     soles = _sole_poses(obs)
     zmp = fsr_zmp(fsr, soles)
@@ -116,7 +94,7 @@ def analyze(
     else:
         swings = tuple(find_swings(obs, lift_threshold))
     if not swings:
-        raise ParameterError("recording", "joints", "contains no step (no foot leaves the floor)")
+        raise RecordingError(rec.path, "contains no step (no foot leaves the floor)")
     # a step's single support is its swing; the support foot is the other one
     rep = indices_for_swings(
         t,
@@ -126,13 +104,8 @@ def analyze(
         np.array([s[1] for s in swings]),
         np.array([s[2] for s in swings]),
     )
-    dt = np.gradient(t)
-    per_step = np.array(
-        [
-            (current[(t >= a) & (t < b)] * dt[(t >= a) & (t < b), None]).sum(axis=0)
-            for _, a, b in swings
-        ]
+    per_step = charge_between(
+        t, current, np.array([s[1] for s in swings]), np.array([s[2] for s in swings])
     )
-    return Analysis(
-        t, fsr, zmp, q, current, swings, rep, per_step, (current * dt[:, None]).sum(axis=0)
-    )
+    total = charge_between(t, current, np.array([-np.inf]), np.array([np.inf]))[0]
+    return Analysis(t, fsr, zmp, q, current, swings, rep, per_step, total)

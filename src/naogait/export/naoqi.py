@@ -1,38 +1,93 @@
 """Export a joint trajectory for NAOqi: ``walk.json`` for ALMotion.angleInterpolation, a
 runnable recording script (NAOqi 2.1/2.8 ``naoqi`` on Python 2.7, or NAOqi 2.9 ``qi`` on
-Python 3), and CSV."""
+Python 3), and CSV.
+
+Script parameters are validated (:class:`ScriptParams`) and written into the script as
+Python literals (``repr``), never pasted as text. An export that was forced past safety
+violations says so: ``walk.json`` carries them under ``"forced_violations"`` and the script
+prints them before it starts.
+"""
 
 from __future__ import annotations
 
+import ipaddress
 import json
+import math
+import re
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Final, Literal
 
 import numpy as np
 
+from naogait.errors import ParameterError
 from naogait.files import write_atomic
 from naogait.kinematics.joints import JointTrajectory
 from naogait.model import constants as c
 
-FSR_KEYS = tuple(
-    f"Device/SubDeviceList/{foot}/FSR/{pos}/Sensor/Value"
-    for foot in ("LFoot", "RFoot")
-    for pos in ("FrontLeft", "FrontRight", "RearLeft", "RearRight")
+Sdk = Literal["naoqi", "qi"]
+SDKS: Final[tuple[Sdk, ...]] = ("naoqi", "qi")
+#: The keys the script records: FSRs, then the leg joints' currents and positions.
+RECORDED_KEYS: Final = (
+    *c.FSR_KEYS,
+    *(c.CURRENT_KEYS[j] for j in c.ALL_LEG_JOINTS),
+    *(c.POSITION_KEYS[j] for j in c.ALL_LEG_JOINTS),
 )
-LEG_JOINTS = tuple(n for side in ("left", "right") for n in c.LEG_JOINTS[side])
-CURRENT_KEYS = tuple(f"Device/SubDeviceList/{j}/ElectricCurrent/Sensor/Value" for j in LEG_JOINTS)
-POSITION_KEYS = tuple(f"Device/SubDeviceList/{j}/Position/Sensor/Value" for j in LEG_JOINTS)
+_HOSTNAME = re.compile(
+    r"^(?=.{1,253}$)([A-Za-z0-9]([A-Za-z0-9-]{0,61}[A-Za-z0-9])?)(\.[A-Za-z0-9]([A-Za-z0-9-]{0,61}[A-Za-z0-9])?)*\.?$"
+)
 
 
-def walk_json(jt: JointTrajectory) -> dict[str, object]:
+@dataclass(frozen=True)
+class ScriptParams:
+    """What the exported script needs: the robot's ``ip`` (an IPv4/IPv6 address or a host
+    name), its NAOqi ``port`` (1-65535), the recording ``rate`` [Hz] (0 < rate <= 200) and the
+    ``transition`` from StandInit to the first posture [s] (0 < transition <= 60)."""
+
+    ip: str = "nao.local"
+    port: int = 9559
+    rate: float = 50.0
+    transition: float = 4.0
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.ip, str) or not _valid_host(self.ip):
+            raise ParameterError("--ip", self.ip, "must be an IP address or a host name")
+        if isinstance(self.port, bool) or not isinstance(self.port, int):
+            raise ParameterError("--port", self.port, "must be an integer")
+        if not 1 <= self.port <= 65535:
+            raise ParameterError("--port", self.port, "must be in 1..65535")
+        for name, v, hi in (
+            ("--record-rate", self.rate, 200.0),
+            ("--transition", self.transition, 60.0),
+        ):
+            if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+                raise ParameterError(name, v, "must be a finite number")
+            if not 0.0 < v <= hi:
+                raise ParameterError(name, v, f"must be in (0, {hi:g}]")
+
+
+def _valid_host(text: str) -> bool:
+    try:
+        ipaddress.ip_address(text)
+        return True
+    except ValueError:
+        return bool(_HOSTNAME.match(text))
+
+
+def walk_json(jt: JointTrajectory, forced: list[str] | None = None) -> dict[str, object]:
     """names, angleLists [rad], timeLists [s] (strictly increasing, from the first sample after
-    the initial posture) for ``angleInterpolation(names, angleLists, timeLists, True)``."""
+    the initial posture) for ``angleInterpolation(names, angleLists, timeLists, True)``; with
+    the violations it was forced past, if any."""
     times = (jt.t[1:] - jt.t[0]).tolist()
-    return {
+    out: dict[str, object] = {
         "names": list(c.JOINT_NAMES),
         "angleLists": [jt.q[1:, j].tolist() for j in range(c.N_JOINTS)],
         "timeLists": [times for _ in range(c.N_JOINTS)],
         "initialPosture": jt.q[0].tolist(),
     }
+    if forced:
+        out["forced_violations"] = list(forced)
+    return out
 
 
 def read_walk_json(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
@@ -63,6 +118,11 @@ import time
 
 KEYS = {keys}
 HEADER = {header}
+DEFAULT_IP = {ip}
+DEFAULT_PORT = {port}
+DEFAULT_RATE = {rate}
+TRANSITION = {transition}
+FORCED_VIOLATIONS = {forced}
 
 
 def record(memory, rows, stop, period):
@@ -75,11 +135,18 @@ def record(memory, rows, stop, period):
 
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("--ip", default="{ip}")
-    parser.add_argument("--port", type=int, default={port})
-    parser.add_argument("--rate", type=float, default={rate}, help="recording rate [Hz]")
+    parser.add_argument("--ip", default=DEFAULT_IP)
+    parser.add_argument("--port", type=int, default=DEFAULT_PORT)
+    parser.add_argument("--rate", type=float, default=DEFAULT_RATE, help="recording rate [Hz]")
     parser.add_argument("--out", default="recording.csv")
     args = parser.parse_args()
+    if not (args.rate > 0 and args.rate <= 200):
+        parser.error("--rate must be in (0, 200] Hz")
+    if FORCED_VIOLATIONS:
+        print("WARNING: this walk was exported with --force past %d safety violation(s):"
+              % len(FORCED_VIOLATIONS))
+        for v in FORCED_VIOLATIONS:
+            print("  " + v)
     here = os.path.dirname(os.path.abspath(__file__))
     with open(os.path.join(here, "walk.json")) as fh:
         walk = json.load(fh)
@@ -88,7 +155,7 @@ def main():
     posture.goToPosture("StandInit", 0.5)
     names = walk["names"]
     first = [[a] for a in walk["initialPosture"]]
-    motion.angleInterpolation(names, first, [[{transition}]] * len(names), True)
+    motion.angleInterpolation(names, first, [[TRANSITION]] * len(names), True)
     rows, stop = [], threading.Event()
     worker = threading.Thread(target=record, args=(memory, rows, stop, 1.0 / args.rate))
     worker.start()
@@ -109,7 +176,7 @@ if __name__ == "__main__":
     main()
 '''
 
-_CONNECT = {
+CONNECT: Final = {
     "naoqi": """    from naoqi import ALProxy
     motion = ALProxy("ALMotion", args.ip, args.port)
     posture = ALProxy("ALRobotPosture", args.ip, args.port)
@@ -123,38 +190,45 @@ _CONNECT = {
 }
 
 
-def recorder_script(sdk: str, ip: str, port: int, rate: float, transition: float) -> str:
+def script_name(sdk: str) -> str:
+    """File name of the recording script for an SDK."""
+    return f"play_walk_{sdk}.py"
+
+
+def recorder_script(sdk: Sdk, params: ScriptParams, forced: list[str] | None = None) -> str:
     """The recording script for ``sdk`` = "naoqi" (Python 2.7) or "qi" (Python 3)."""
-    keys = list(FSR_KEYS + CURRENT_KEYS + POSITION_KEYS)
-    header = ["time", *keys]
+    if sdk not in SDKS:
+        raise ParameterError("--sdk", sdk, "must be 'naoqi' or 'qi'")
+    keys = list(RECORDED_KEYS)
     return _SCRIPT.format(
         sdk=sdk,
-        name=f"play_walk_{sdk}.py",
+        name=script_name(sdk),
         keys=repr(keys),
-        header=repr(header),
-        ip=ip,
-        port=port,
-        rate=rate,
-        transition=transition,
-        connect=_CONNECT[sdk],
+        header=repr(["time", *keys]),
+        ip=repr(str(params.ip)),
+        port=repr(int(params.port)),
+        rate=repr(float(params.rate)),
+        transition=repr(float(params.transition)),
+        forced=repr([str(v) for v in (forced or [])]),
+        connect=CONNECT[sdk],
     )
 
 
 def export(
     jt: JointTrajectory,
     out: Path,
-    sdk: str,
-    ip: str,
-    port: int,
-    rate: float,
-    transition: float,
+    sdk: Sdk,
+    params: ScriptParams,
     csv_text: str | None = None,
+    forced: list[str] | None = None,
 ) -> list[Path]:
-    """Write walk.json, the script and optionally joints.csv into ``out``."""
+    """Write walk.json, the script and optionally joints.csv into ``out`` (created)."""
     out.mkdir(parents=True, exist_ok=True)
+    script = recorder_script(sdk, params, forced)
+    compile(script, script_name(sdk), "exec")  # a syntax error here is a naogait bug
     written = [
-        write_atomic(out / "walk.json", json.dumps(walk_json(jt))),
-        write_atomic(out / f"play_walk_{sdk}.py", recorder_script(sdk, ip, port, rate, transition)),
+        write_atomic(out / "walk.json", json.dumps(walk_json(jt, forced), allow_nan=False)),
+        write_atomic(out / script_name(sdk), script),
     ]
     if csv_text is not None:
         written.append(write_atomic(out / "joints.csv", csv_text))

@@ -1,20 +1,23 @@
-"""Safety checks before a joint trajectory goes to a real Nao.
+"""Safety checks before a joint trajectory goes to a real Nao, and the export policy.
 
-Refused (unless forced): an angle outside the joint limits less a margin, a velocity above the
-joint's maximum, unequal HipYawPitch angles, a first posture far from NAOqi's StandInit without
-a slow enough transition, or a walk that falls in simulation. Every violation is listed with
-its joint, time, value and limit.
+Refused (unless forced): any non-finite angle or velocity (the initial posture included), an
+angle outside the joint limits less a margin, a velocity above the joint's maximum, unequal
+HipYawPitch angles, a coupled-IK orientation error above the tolerance
+(:data:`naogait.kinematics.joints.IK_TOLERANCE`), a first posture far from NAOqi's StandInit
+without a slow enough transition, or a walk that falls in simulation with the servos the robot
+has (pure PD: the robot receives angles only, no torque feedforward). Every violation is a
+:class:`~naogait.kinematics.joints.LimitViolation` with its joint, time, value and limit.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
-from naogait.kinematics.joints import JointTrajectory
+from naogait.errors import UnsafeTrajectoryError
+from naogait.kinematics.joints import JointTrajectory, LimitViolation, check_trajectory
 from naogait.model import constants as c
 from naogait.model.posture import from_dict
+from naogait.sim.config import SimConfig
 
 #: Margin kept from the mechanical limits [rad].
 LIMIT_MARGIN = 0.02
@@ -43,76 +46,62 @@ STAND_INIT = from_dict(
 TRANSITION_SPEED_FRACTION = 0.2
 
 
-@dataclass(frozen=True)
-class Violation:
-    """One reason to refuse: ``kind``, ``joint``, ``time`` [s], ``value`` and ``limit``."""
-
-    kind: str
-    joint: str
-    time: float
-    value: float
-    limit: float
-
-    def __str__(self) -> str:
-        if self.kind == "falls in simulation":
-            return f"falls in simulation at t = {self.time:.2f} s"
-        return (
-            f"{self.kind}: {self.joint} = {self.value:.4g} at t = {self.time:.2f} s "
-            f"(limit {self.limit:.4g})"
-        )
-
-
 def check(
     jt: JointTrajectory,
     transition: float,
     margin: float = LIMIT_MARGIN,
     fell_at: float | None = None,
-) -> list[Violation]:
+) -> list[LimitViolation]:
     """All violations of a trajectory played after a ``transition`` [s] from StandInit."""
-    out: list[Violation] = []
-    lo, hi = c.LOWER + margin, c.UPPER - margin
-    for j, name in enumerate(c.JOINT_NAMES):
-        for bound, bad, kind in (
-            (lo[j], jt.q[:, j] < lo[j], "below limit"),
-            (hi[j], jt.q[:, j] > hi[j], "above limit"),
-        ):
-            if bad.any():
-                k = int(np.argmax(bad))
-                out.append(
-                    Violation(
-                        f"position {kind}", name, float(jt.t[k]), float(jt.q[k, j]), float(bound)
-                    )
-                )
-        fast = np.abs(jt.qd[:, j]) > c.MAX_VELOCITY[j]
-        if fast.any():
-            k = int(np.argmax(np.abs(jt.qd[:, j])))
-            out.append(
-                Violation(
-                    "velocity above maximum",
-                    name,
-                    float(jt.t[k]),
-                    float(jt.qd[k, j]),
-                    float(c.MAX_VELOCITY[j]),
-                )
-            )
+    out = list(check_trajectory(jt.t, jt.q, jt.qd, margin, jt.ik_error))
+    if any(v.kind == "non-finite" for v in out):
+        return out
     hyp = np.abs(jt.q[:, c.JOINT_INDEX["LHipYawPitch"]] - jt.q[:, c.JOINT_INDEX["RHipYawPitch"]])
     if np.any(hyp > 1e-9):
         k = int(np.argmax(hyp))
-        out.append(
-            Violation("unequal HipYawPitch", "RHipYawPitch", float(jt.t[k]), float(hyp[k]), 0.0)
-        )
+        out.append(LimitViolation("RHipYawPitch", "coupling", float(jt.t[k]), float(hyp[k]), 0.0))
     needed = np.abs(jt.q[0] - STAND_INIT) / (TRANSITION_SPEED_FRACTION * c.MAX_VELOCITY)
     j = int(np.argmax(needed))
     if needed[j] > transition:
         out.append(
-            Violation(
-                "first posture too far from StandInit for the transition",
-                c.JOINT_NAMES[j],
-                0.0,
-                float(needed[j]),
-                float(transition),
-            )
+            LimitViolation(c.JOINT_NAMES[j], "transition", 0.0, float(needed[j]), transition)
         )
     if fell_at is not None:
-        out.append(Violation("falls in simulation", "torso", float(fell_at), 1.0, 0.0))
-    return out
+        out.append(LimitViolation("torso", "fall", float(fell_at), float(fell_at), 0.0))
+    return sorted(out, key=lambda v: (v.kind != "non-finite", v.time, v.joint))
+
+
+def robot_sim_config(cfg: SimConfig | None = None) -> SimConfig:
+    """The simulation settings of the export's fall check: ``cfg`` with pure PD servos."""
+    return (cfg or SimConfig()).replace(feedforward=False)
+
+
+def assess(
+    jt: JointTrajectory,
+    transition: float,
+    sim_check: bool = True,
+    cfg: SimConfig | None = None,
+) -> list[LimitViolation]:
+    """The export policy's check: :func:`check`, and (with ``sim_check``) a simulation with
+    the robot's servos (:func:`robot_sim_config`) for a fall — only of a trajectory that is
+    otherwise finite."""
+    problems = check(jt, transition)
+    if sim_check and not any(v.kind == "non-finite" for v in problems):
+        from naogait.sim.playback import simulate
+
+        r = simulate(jt, robot_sim_config(cfg))
+        if r.fell:
+            problems = check(jt, transition, fell_at=r.t_fall)
+    return problems
+
+
+def enforce(what: str, problems: list[LimitViolation], force: bool) -> list[str]:
+    """Refuse (:class:`UnsafeTrajectoryError`) unless ``force``; non-finite values are refused
+    even then. Returns the violations as text (to record in a forced export)."""
+    text = [str(v) for v in problems]
+    finite_problem = [v for v in problems if v.kind == "non-finite"]
+    if finite_problem:
+        raise UnsafeTrajectoryError(what, finite_problem, forceable=False)
+    if problems and not force:
+        raise UnsafeTrajectoryError(what, problems)
+    return text

@@ -21,7 +21,7 @@ from naogait.gait.observe import (
     find_swings,
     poses_from_joints,
 )
-from naogait.gait.params import STAGED_FIELDS, GaitParams, Staged
+from naogait.gait.params import STAGED_FIELDS, GaitParams, Staged, sway_from_extremes
 from naogait.gait.schedule import build_schedule
 from naogait.gait.trajectory import evaluate
 from naogait.model import constants as c
@@ -41,7 +41,9 @@ def initial_guess(obs: ObservedPoses, threshold: float = LIFT_THRESHOLD) -> Gait
     """Parameter values read off the segmented poses (the starting point of the fit)."""
     sw = find_swings(obs, threshold)
     if len(sw) < 2:
-        raise NaogaitError(f"found {len(sw)} swing phase(s); a walk needs at least 2 steps")
+        raise ParameterError(
+            "steps", len(sw), "found in the recording; identifying a walk needs at least 2"
+        )
     ns = len(sw)
     lift = np.array([s[1] for s in sw])
     land = np.array([s[2] for s in sw])
@@ -69,7 +71,7 @@ def initial_guess(obs: ObservedPoses, threshold: float = LIFT_THRESHOLD) -> Gait
     sway = [
         abs(float(np.interp(0.5 * (a + b), obs.t, obs.pelvis_pos[:, 1] - p0[1]))) for _, a, b in sw
     ]
-    dy_p = Staged(sway[0], 2 * float(np.median(sway[1:-1])) if ns > 2 else 0.0, sway[-1])
+    dy_p = sway_from_extremes(sway[0], float(np.median(sway[1:-1])) if ns > 2 else 0.0, sway[-1])
     T1, T3 = float(steps[0]), float(steps[-1])
     if ns == 2:
         T2 = max(T1, T3)
@@ -184,10 +186,10 @@ _SCALARS = (
 def _layout(p: GaitParams) -> list[tuple[str, int | None]]:
     """Free parameters: scalars, then the staged values of the stages the walk has.
 
-    A two-step walk has no cruise: its T2 only shapes the pelvis x law (6.1), so it cannot be
-    identified when the pelvis does not advance; it then keeps its initial value T1."""
+    A two-step walk has no cruise: its T2 does not enter the laws (docs/gait.md), so it is
+    not identified and keeps its initial value."""
     stages = [0, 2] if p.ns == 2 else [0, 1, 2]
-    scalars = [n for n in _SCALARS if not (n == "T2" and p.ns == 2 and p.dx_p < 1e-6)]
+    scalars = [n for n in _SCALARS if not (n == "T2" and p.ns == 2)]
     return [(n, None) for n in scalars] + [(n, i) for n in STAGED_FIELDS for i in stages]
 
 
@@ -230,7 +232,7 @@ def identify_poses(
     def residual(x: np.ndarray) -> np.ndarray:
         try:
             tr = evaluate(_unpack(x, guess, layout, duration), obs.t)
-        except ParameterError:
+        except NaogaitError:
             return bad
         model = np.hstack(
             [tr.pelvis.pos, tr.pelvis.ang, tr.lfoot.pos, tr.lfoot.ang, tr.rfoot.pos, tr.rfoot.ang]

@@ -19,10 +19,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
-from naogait.errors import ParameterError
-from naogait.gait.trajectory import bryant_angles
 from naogait.model import constants as c
 from naogait.model import fk
+from naogait.spatial import bryant_angles
 
 LIFT_THRESHOLD = 1e-4  # [m] above the other sole's plane: that foot is in the air
 #: A detected swing whose ankle never rises this high [m] is not a step (joint tracking errors
@@ -151,29 +150,3 @@ def find_swings(obs: ObservedPoses, threshold: float) -> list[tuple[str, float, 
             ok = fit.success and fit.x[1] > fit.x[0] and np.sqrt(np.mean(fit.fun**2)) < 1e-4
             out.append((side, float(fit.x[0]), float(fit.x[1])) if ok else (side, t0, t1))
     return sorted(out, key=lambda s: s[1])
-
-
-def read_joints_csv(path: str) -> tuple[np.ndarray, np.ndarray]:
-    """A recording: a ``time`` (or ``t``) column [s] and NAOqi joint columns [rad].
-
-    Leg joints are required; other joints default to 0; other columns are ignored."""
-    try:
-        data = np.genfromtxt(path, delimiter=",", names=True, dtype=float, encoding="utf-8")
-    except (OSError, ValueError) as exc:
-        raise ParameterError("recording", path, f"cannot be read as CSV ({exc})") from None
-    names = data.dtype.names or ()
-    time_col = "time" if "time" in names else "t" if "t" in names else None
-    if time_col is None:
-        raise ParameterError("recording", path, "needs a 'time' column in seconds")
-    legs = [j for side in ("left", "right") for j in c.LEG_JOINTS[side]]
-    missing = [j for j in legs if j not in names]
-    if missing:
-        raise ParameterError("recording", path, f"misses the leg joints {', '.join(missing)}")
-    t = np.atleast_1d(data[time_col]).astype(float)
-    q = np.zeros((len(t), c.N_JOINTS))
-    for j, name in enumerate(c.JOINT_NAMES):
-        if name in names:
-            q[:, j] = np.atleast_1d(data[name])
-    if not (np.all(np.isfinite(q)) and np.all(np.isfinite(t)) and np.all(np.diff(t) > 0)):
-        raise ParameterError("recording", path, "has missing values or non-increasing times")
-    return t - t[0], q

@@ -26,7 +26,8 @@ import math
 from dataclasses import dataclass, field, fields
 from typing import Any, Literal
 
-from naogait.errors import ParameterError
+from naogait.errors import ParameterError, ProblemSizeError
+from naogait.gait import units
 
 Stage = Literal["start", "cruise", "stop"]
 STAGES: tuple[Stage, ...] = ("start", "cruise", "stop")
@@ -51,6 +52,10 @@ class Staged:
     def scaled(self, k: float) -> Staged:
         return Staged(self.start * k, self.cruise * k, self.stop * k)
 
+    def at(self, stage: Stage) -> float:
+        """The value of one stage."""
+        return float(getattr(self, stage))
+
 
 def _zero() -> Staged:
     return Staged(0.0, 0.0, 0.0)
@@ -61,19 +66,12 @@ MAX_ANGLE = math.radians(45.0)
 MIN_FOOT_HALF_SPACING = 0.045  # the soles overlap below this (inner edges 40 mm in)
 MIN_SINGLE_SUPPORT = 0.05  # swing time left after the double support [s]
 MAX_START_RATIO = 4.0 / 3.0  # T1/T2, T3/T2 above this make the pelvis go backwards
+#: Problem-size bounds: a gait beyond them is refused before anything is allocated.
+MAX_STEPS = 1000
+MAX_DURATION = 900.0  # [s]
+#: Lengths beyond this [m] are not a Nao's (the robot is 0.57 m tall).
+MAX_LENGTH = 1.0
 
-LENGTH_FIELDS = ("x_pini", "y_pini", "z_pini", "dx_p", "dy_p", "dz_p", "y_fini", "dy_f", "dz_f")
-ANGLE_FIELDS = (
-    "lambda_pini",
-    "mu_pini",
-    "nu_pini",
-    "dlambda_p",
-    "dmu_p",
-    "dnu_p",
-    "dlambda_f",
-    "dmu_f",
-    "dnu_f",
-)
 STAGED_FIELDS = (
     "dy_p",
     "dz_p",
@@ -124,7 +122,11 @@ class GaitParams:
         for f in fields(self):
             value = getattr(self, f.name)
             if f.name in STAGED_FIELDS:
-                staged = Staged.of(value) if isinstance(value, int | float) else value
+                staged = (
+                    Staged.of(float(value))
+                    if isinstance(value, int | float) and not isinstance(value, bool)
+                    else value
+                )
                 if not isinstance(staged, Staged):
                     raise ParameterError(f.name, value, "must be a number or start/cruise/stop")
                 object.__setattr__(self, f.name, staged)
@@ -139,6 +141,10 @@ class GaitParams:
             elif f.name == "ns":
                 if isinstance(value, bool) or not isinstance(value, int) or value < 2:
                     raise ParameterError("ns", value, "must be an integer number of steps >= 2")
+                if value > MAX_STEPS:
+                    raise ProblemSizeError(
+                        "ns", value, MAX_STEPS, f"naogait walks at most {MAX_STEPS} steps"
+                    )
             else:
                 _finite(f.name, value)
         self._check_ranges()
@@ -146,46 +152,63 @@ class GaitParams:
     def _check_ranges(self) -> None:
         for name in ("T1", "T2", "T3"):
             if getattr(self, name) <= 0.0:
-                raise ParameterError(name, getattr(self, name), "must be a duration > 0 s")
+                _bad(name, getattr(self, name), "must be a duration > 0 s")
         for name in ("Td", "T_before", "T_after"):
             if getattr(self, name) < 0.0:
-                raise ParameterError(name, getattr(self, name), "must be a duration >= 0 s")
+                _bad(name, getattr(self, name), "must be a duration >= 0 s")
+        if self.duration > MAX_DURATION:
+            raise ProblemSizeError(
+                "duration",
+                self.duration,
+                MAX_DURATION,
+                f"the walk lasts {self.duration:.6g} s; naogait walks at most {MAX_DURATION} s",
+            )
         shortest = min(self.T1, self.T2, self.T3) if self.ns > 2 else min(self.T1, self.T3)
         if shortest - self.Td < MIN_SINGLE_SUPPORT:
-            raise ParameterError(
+            _bad(
                 "Td",
                 self.Td,
                 f"leaves less than {MIN_SINGLE_SUPPORT} s of single support in the shortest "
-                f"step ({shortest} s)",
+                f"step ({shortest:.6g} s)",
             )
         for name in ("T1", "T3"):
             if getattr(self, name) > MAX_START_RATIO * self.T2:
-                raise ParameterError(
+                _bad(
                     name,
                     getattr(self, name),
                     f"must be <= 4/3 T2 = {MAX_START_RATIO * self.T2:.6g} s, or the pelvis "
                     "would move backwards during the start/stop stage",
                 )
         if self.dx_p < 0.0:
-            raise ParameterError("dx_p", self.dx_p, "must be >= 0 m (the pelvis advances)")
+            _bad("dx_p", self.dx_p, "must be >= 0 (the pelvis advances; plans walk backwards)")
         if self.z_pini <= 0.0:
-            raise ParameterError("z_pini", self.z_pini, "must be a height above the floor > 0 m")
+            _bad("z_pini", self.z_pini, "must be a height above the floor > 0")
         if self.y_fini < MIN_FOOT_HALF_SPACING:
-            raise ParameterError(
-                "y_fini", self.y_fini, f"must be >= {MIN_FOOT_HALF_SPACING} m or the soles overlap"
+            _bad(
+                "y_fini",
+                self.y_fini,
+                f"must be >= {units.show_both('y_fini', MIN_FOOT_HALF_SPACING)} "
+                "or the soles overlap",
             )
+        for f in fields(self):
+            if f.name not in units.LENGTH_FIELDS:
+                continue
+            value = getattr(self, f.name)
+            for v in value.values() if isinstance(value, Staged) else (value,):
+                if abs(v) > MAX_LENGTH:
+                    _bad(f.name, v, f"must be within {units.show_both(f.name, MAX_LENGTH)}")
         for name in ("dy_p", "dy_f"):
             for stage, v in zip(STAGES, getattr(self, name).values(), strict=True):
                 if v < 0.0:
-                    raise ParameterError(f"{name}.{stage}", v, "must be >= 0 m")
+                    _bad(f"{name}.{stage}", v, "must be >= 0", name)
         for stage, v in zip(STAGES, self.dz_f.values(), strict=True):
             if v <= 0.0:
-                raise ParameterError(f"dz_f.{stage}", v, "the foot lift must be > 0 m")
-        for name in ANGLE_FIELDS:
+                _bad(f"dz_f.{stage}", v, "the foot lift must be > 0", "dz_f")
+        for name in sorted(units.ANGLE_FIELDS & {f.name for f in fields(self)}):
             value = getattr(self, name)
             for v in value.values() if isinstance(value, Staged) else (value,):
                 if abs(v) > MAX_ANGLE:
-                    raise ParameterError(name, v, "must be within +-45 degrees (+-0.785 rad)")
+                    _bad(name, v, "must be within +-45 deg (+-0.785 rad)")
 
     # -- derived quantities ------------------------------------------------------------------
     @property
@@ -212,3 +235,32 @@ class GaitParams:
 def _finite(name: str, value: Any) -> None:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
         raise ParameterError(name, value, "must be a finite number")
+
+
+def _bad(name: str, value: float, reason: str, field_name: str | None = None) -> None:
+    """Raise a ParameterError showing the value in SI and thesis units."""
+    raise ParameterError(name, value, reason, units.show_both(field_name or name, value))
+
+
+def sway_extremes(dy_p: Staged) -> Staged:
+    """The lateral pelvis extremes [m] per stage from the sway parameter dy_p: in the cruise
+    the pelvis moves dy_p from one extreme to the other (+-dy_p/2), in the start from rest to
+    its first extreme (dy_p.start) and in the stop back to rest (dy_p.stop) (docs/gait.md)."""
+    return Staged(dy_p.start, dy_p.cruise / 2.0, dy_p.stop)
+
+
+def sway_from_extremes(start: float, cruise: float, stop: float) -> Staged:
+    """Inverse of :func:`sway_extremes`: dy_p from the extremes [m] of each stage."""
+    return Staged(start, 2.0 * cruise, stop)
+
+
+def with_cruise(name: str, old: Staged, value: float) -> Staged:
+    """A staged parameter with a new cruise value [SI]: start and stop keep their proportion
+    to the cruise; a parameter that was zero in the cruise gets the value in every stage (the
+    sway: the same extreme in every stage, i.e. value/2 at start and stop)."""
+    if old.cruise != 0.0:
+        k = value / old.cruise
+        return Staged(old.start * k, value, old.stop * k)
+    return (
+        sway_from_extremes(value / 2, value / 2, value / 2) if name == "dy_p" else Staged.of(value)
+    )

@@ -1,4 +1,5 @@
-"""The thesis's gaits as packaged TOML presets (``naogait gait PRESET``)."""
+"""The packaged gaits: the thesis's five gaits and naogait's own, as TOML presets
+(``naogait gait PRESET``), and :func:`load` for a preset name or a gait/plan file."""
 
 from __future__ import annotations
 
@@ -6,9 +7,9 @@ from importlib import resources
 from pathlib import Path
 
 from naogait.errors import ParameterError
-from naogait.gait.io import load_gait_file
-from naogait.gait.params import GaitParams
+from naogait.gait.io import GaitSpec, load_spec
 
+#: The presets (the thesis's chapter 5-7 gaits first).
 PRESETS = ("elementary", "oscillating", "aldebaran", "double-support", "optimized")
 
 
@@ -19,8 +20,11 @@ def preset_path(name: str) -> Path:
     return Path(str(resources.files("naogait.gait").joinpath(f"presets/{name}.toml")))
 
 
-def load_gait(spec: str) -> tuple[GaitParams, dict[str, str]]:
-    """A preset name or a path to a .toml gait file -> (parameters, metadata)."""
-    if spec.endswith(".toml") or "/" in spec or Path(spec).is_file():
-        return load_gait_file(spec)
-    return load_gait_file(preset_path(spec))
+def load(spec: str | Path) -> GaitSpec:
+    """A preset name or a path to a .toml gait or plan file -> :class:`GaitSpec`."""
+    text = str(spec)
+    if text in PRESETS:
+        return load_spec(preset_path(text))
+    if text.endswith(".toml") or "/" in text or Path(text).exists():
+        return load_spec(text)
+    raise ParameterError("gait", text, f"unknown preset; valid presets: {', '.join(PRESETS)}")

@@ -54,3 +54,15 @@ def half_cycloid_start(u: np.ndarray) -> Profile:
         1.0 - np.cos(math.pi * uc),
         math.pi * np.sin(math.pi * uc),
     )
+
+
+def half_cycloid_end(u: np.ndarray) -> Profile:
+    """u + sin(pi u) / pi: starts at slope 2 with zero curvature and ends at rest (the time
+    reversal of :func:`half_cycloid_start`); with it, half_cycloid_start + half_cycloid_end
+    = 2u exactly."""
+    uc = np.clip(np.asarray(u, dtype=float), 0.0, 1.0)
+    return (
+        uc + np.sin(math.pi * uc) / math.pi,
+        1.0 + np.cos(math.pi * uc),
+        -math.pi * np.sin(math.pi * uc),
+    )

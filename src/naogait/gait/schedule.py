@@ -1,4 +1,4 @@
-"""The step schedule of a gait: step times, swing feet, stages, footprints, sway knots."""
+"""The step schedule of a footstep plan: step times, swing feet, stages, footprints, sway knots."""
 
 from __future__ import annotations
 
@@ -6,19 +6,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from naogait.gait.params import STAGES, GaitParams, Stage
-
-SIDES = ("left", "right")
+from naogait.gait.params import STAGES, GaitParams, Stage, sway_extremes
+from naogait.gait.plan import SIDES, FootstepPlan, plan_from_params
 
 
 @dataclass(frozen=True)
 class Footprint:
-    """Where a foot stands: ``side``, ankle ground point (x, y) [m], from time ``t`` [s]."""
+    """Where a foot stands: ``side``, sole origin (x, y) [m] and heading ``yaw`` [rad] in floor
+    coordinates, from time ``t`` [s]."""
 
     side: str
     x: float
     y: float
     t: float
+    yaw: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -27,12 +28,16 @@ class Schedule:
 
     Attributes:
         t_start: step start times [s] (the double support of the step begins).
-        t_lift: swing-foot lift-off times [s] (= t_start + Td).
+        t_lift: swing-foot lift-off times [s] (= t_start + double support).
         t_end: step end times [s] (the swing foot lands).
         swing: swing side per step, "left"/"right".
         stage: "start" / "cruise" / "stop" per step.
-        x_from, x_to: swing-foot ankle x before and after the step [m].
-        sway_t, sway_y: knots of the lateral pelvis sway (time [s], offset [m]), shape (ns + 2,).
+        foot_from, foot_to: swing-foot sole pose (x, y, yaw) before and after the step,
+            (ns, 3) [m, m, rad].
+        lift: foot lift per step [m].
+        stances: both feet's sole poses after each step, (ns + 1, 2, 3) (0: initial).
+        sway_t, sway_y: knots of the lateral pelvis sway (time [s], offset toward the left
+            [m] in the pelvis heading frame), shape (ns + 2,).
         duration: total walk time [s].
         footprints: every foot placement, initial ones first.
     """
@@ -42,8 +47,10 @@ class Schedule:
     t_end: np.ndarray
     swing: tuple[str, ...]
     stage: tuple[Stage, ...]
-    x_from: np.ndarray
-    x_to: np.ndarray
+    foot_from: np.ndarray
+    foot_to: np.ndarray
+    lift: np.ndarray
+    stances: np.ndarray
     sway_t: np.ndarray
     sway_y: np.ndarray
     duration: float
@@ -53,35 +60,41 @@ class Schedule:
         """Stage of each step as an index into :data:`~naogait.gait.params.STAGES`."""
         return np.array([STAGES.index(s) for s in self.stage])
 
+    @property
+    def x_from(self) -> np.ndarray:
+        """Swing-foot x before each step [m] (ns,)."""
+        return self.foot_from[:, 0]
 
-def build_schedule(p: GaitParams) -> Schedule:
-    """Step times, feet and sway knots of a gait (see docs/gait.md)."""
-    ns = p.ns
-    durations = np.array([p.T1] + [p.T2] * (ns - 2) + [p.T3])
+    @property
+    def x_to(self) -> np.ndarray:
+        """Swing-foot x after each step [m] (ns,)."""
+        return self.foot_to[:, 0]
+
+
+def build_schedule(plan: FootstepPlan | GaitParams) -> Schedule:
+    """Step times, feet and sway knots of a plan (or of a gait's straight plan)."""
+    if isinstance(plan, GaitParams):
+        plan = plan_from_params(plan)
+    p = plan.body
+    ns = plan.ns
+    durations = np.array([s.duration for s in plan.steps])
     t_start = p.T_before + np.concatenate([[0.0], np.cumsum(durations)[:-1]])
     t_end = t_start + durations
-    other = {"left": "right", "right": "left"}
-    swing = tuple(p.first_swing if k % 2 == 0 else other[p.first_swing] for k in range(ns))
-    stage: tuple[Stage, ...] = tuple(
-        "start" if k == 0 else "stop" if k == ns - 1 else "cruise" for k in range(ns)
-    )
-    # Footprints: step k (1-based) lands its foot at k S_x, the last one beside the other foot.
-    x_to = p.dx_p * np.minimum(np.arange(1, ns + 1), ns - 1).astype(float)
-    last = {"left": 0.0, "right": 0.0}
-    x_from = np.empty(ns)
-    y_side = {"left": p.y_fini, "right": -p.y_fini}
-    prints = [Footprint(s, 0.0, y_side[s], 0.0) for s in SIDES]
-    for k, side in enumerate(swing):
-        x_from[k] = last[side]
-        last[side] = float(x_to[k])
-        prints.append(Footprint(side, float(x_to[k]), y_side[side], float(t_end[k])))
+    t_lift = t_start + np.array([s.double_support for s in plan.steps])
+    swing = tuple(s.side for s in plan.steps)
+    stage = tuple(plan.stage(k) for k in range(ns))
+    stances = plan.stances()
+    foot_from = np.array([stances[k, SIDES.index(sw)] for k, sw in enumerate(swing)])
+    foot_to = np.array([stances[k + 1, SIDES.index(sw)] for k, sw in enumerate(swing)])
+    prints = [Footprint(s, *plan.initial(s)[:2], 0.0, plan.initial(s)[2]) for s in SIDES]
+    for k, st in enumerate(plan.steps):
+        prints.append(Footprint(st.side, st.x, st.y, float(t_end[k]), st.yaw))
     # Lateral sway: toward the support foot, extreme at mid single support (docs/gait.md).
-    amplitude = {"start": p.dy_p.start, "cruise": p.dy_p.cruise / 2.0, "stop": p.dy_p.stop}
+    extremes = sway_extremes(p.dy_p)
     support_sign = np.array([-1.0 if s == "left" else 1.0 for s in swing])  # +1: left support
-    t_lift = t_start + p.Td
     t_mid = 0.5 * (t_lift + t_end)
-    sway_y = np.concatenate([[0.0], support_sign * [amplitude[s] for s in stage], [0.0]])
-    duration = p.duration
+    duration = plan.duration
+    sway_y = np.concatenate([[0.0], support_sign * [extremes.at(s) for s in stage], [0.0]])
     sway_t = np.concatenate([[0.0], t_mid, [duration]])
     return Schedule(
         t_start=t_start,
@@ -89,10 +102,12 @@ def build_schedule(p: GaitParams) -> Schedule:
         t_end=t_end,
         swing=swing,
         stage=stage,
-        x_from=x_from,
-        x_to=x_to,
+        foot_from=foot_from,
+        foot_to=foot_to,
+        lift=np.array([s.lift for s in plan.steps]),
+        stances=stances,
         sway_t=sway_t,
-        sway_y=sway_y + p.y_pini,
+        sway_y=sway_y,
         duration=duration,
         footprints=tuple(prints),
     )

@@ -1,8 +1,18 @@
-"""Sample a gait: pelvis and feet poses over time, support phases, stages, footprints.
+"""Sample a walk: pelvis and feet poses over time, support phases, stages, footprints.
 
-All laws are evaluated in closed form with their first and second time derivatives, at any
-times (``evaluate``) or on a uniform grid (``generate``, default 100 Hz as NAOqi's 10 ms
-cycle). Vectorised over samples; the only loops run over the ns steps.
+The laws (docs/gait.md) are evaluated in closed form with their first and second time
+derivatives, at any times (:func:`evaluate`) or on a uniform grid (:func:`generate`, default
+100 Hz as NAOqi's 10 ms cycle), for a footstep plan or a gait's straight plan. Vectorised over
+samples; the only loops run over the steps.
+
+* Pelvis (the thesis's point O_P and frame P): horizontally through the midpoint of the stance
+  feet at every support exchange (:mod:`naogait.gait.knots`, (6.1) for straight walks), offset
+  by (x_pini, y_pini + sway) in its heading frame; heading the mean of the stance feet's
+  headings, held in double support and moved by a cycloid during each swing; height
+  z_pini + dz_p bump above the floor; upright, with the oscillation angles per step.
+* Swing foot: ankle from footprint to footprint by a cycloid, lifted along the floor normal
+  by the lift bump and moved outward by the dy_f bump; heading by a cycloid; the oscillation
+  angles per swing. Feet stand flat on the floor.
 """
 
 from __future__ import annotations
@@ -11,22 +21,31 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from naogait.errors import ParameterError
-from naogait.gait import profiles
-from naogait.gait.params import STAGES, GaitParams
+from naogait.errors import ParameterError, ProblemSizeError
+from naogait.gait import knots, profiles
+from naogait.gait.floor import Floor
+from naogait.gait.params import GaitParams
+from naogait.gait.plan import SIDES, FootstepPlan, plan_from_params
 from naogait.gait.schedule import Footprint, Schedule, build_schedule
 from naogait.model import constants as c
 from naogait.model.mdh import P_BELOW_TORSO
+from naogait.spatial import rot_z, rotation, transform
 
 PHASES = ("double", "left", "right")  # support phase labels (index = code)
-STAGE_LABELS = ("before", *STAGES, "after")
+STAGE_LABELS = ("before", "start", "cruise", "stop", "after")
 DEFAULT_RATE = 100.0  # [Hz]
+#: Sampling bounds: a rate and a sample count beyond them are refused up front.
+MAX_RATE = 1000.0  # [Hz]
+MAX_SAMPLES = 200_000
 
 
 @dataclass(frozen=True)
 class Track:
-    """Position [m] and Bryant angles (lambda, mu, nu) [rad] of a point/frame, with their first
-    and second time derivatives, each of shape (N, 3)."""
+    """A point and frame over time: position [m] (N, 3) in the world with its first and second
+    time derivatives; orientation ``base @ Rz(yaw) @ Rx(lambda) Ry(mu) Rz(nu)`` with the
+    heading ``yaw`` [rad] (N,) about the base's z axis and the oscillation angles
+    ``ang`` = (lambda, mu, nu) [rad] (N, 3), each with its derivatives; ``base`` (3, 3) is
+    the floor frame for the feet and the identity for the pelvis."""
 
     pos: np.ndarray
     vel: np.ndarray
@@ -34,15 +53,24 @@ class Track:
     ang: np.ndarray
     ang_vel: np.ndarray
     ang_acc: np.ndarray
+    yaw: np.ndarray
+    yaw_vel: np.ndarray
+    yaw_acc: np.ndarray
+    base: np.ndarray
+
+    @property
+    def R(self) -> np.ndarray:
+        """Orientations (N, 3, 3)."""
+        return self.base @ rot_z(self.yaw) @ rotation(self.ang)
 
 
 @dataclass(frozen=True)
 class GaitTrajectory:
-    """A sampled gait in the world frame (origin on the floor under the initial ankles'
-    midpoint, x forward, y left, z up).
+    """A sampled walk in the world frame (origin on the floor under the initial midpoint of
+    the soles, x forward, y left, z up).
 
     Attributes:
-        params: the gait.
+        plan: the footstep plan; params: its body parameters (a gait's parameters).
         schedule: step times and footprints.
         t: sample times [s], shape (N,).
         pelvis: the thesis's pelvis point O_P and frame P.
@@ -51,7 +79,7 @@ class GaitTrajectory:
         stage: stage per sample, index into :data:`STAGE_LABELS`, shape (N,).
     """
 
-    params: GaitParams
+    plan: FootstepPlan
     schedule: Schedule
     t: np.ndarray
     pelvis: Track
@@ -59,6 +87,14 @@ class GaitTrajectory:
     rfoot: Track
     phase: np.ndarray
     stage: np.ndarray
+
+    @property
+    def params(self) -> GaitParams:
+        return self.plan.body
+
+    @property
+    def floor(self) -> Floor:
+        return self.plan.floor
 
     @property
     def T_world_pelvis(self) -> np.ndarray:
@@ -72,9 +108,17 @@ class GaitTrajectory:
         T[:, :3, 3] += T[:, :3, 2] * P_BELOW_TORSO
         return T
 
+    def foot(self, side: str) -> Track:
+        """The ankle track of one foot."""
+        return self.lfoot if side == "left" else self.rfoot
+
+    def T_world_ankle(self, side: str) -> np.ndarray:
+        """Ankle frame of one foot in the world, (N, 4, 4)."""
+        return poses(self.foot(side))
+
     def T_world_sole(self, side: str) -> np.ndarray:
         """NAOqi l_sole / r_sole frame in the world, (N, 4, 4)."""
-        T = poses(self.lfoot if side == "left" else self.rfoot)
+        T = poses(self.foot(side))
         T[:, :3, 3] -= T[:, :3, 2] * c.FOOT_HEIGHT
         return T
 
@@ -87,75 +131,9 @@ class GaitTrajectory:
         return [PHASES[i] for i in self.phase]
 
 
-def rotation(ang: np.ndarray) -> np.ndarray:
-    """Bryant angles (lambda, mu, nu) [rad] -> R = Rx(lambda) Ry(mu) Rz(nu), (N, 3) -> (N, 3, 3)."""
-    cl, sl = np.cos(ang[:, 0]), np.sin(ang[:, 0])
-    cm, sm = np.cos(ang[:, 1]), np.sin(ang[:, 1])
-    cn, sn = np.cos(ang[:, 2]), np.sin(ang[:, 2])
-    R = np.empty((len(ang), 3, 3))
-    R[:, 0, 0], R[:, 0, 1], R[:, 0, 2] = cm * cn, -cm * sn, sm
-    R[:, 1, 0] = cl * sn + sl * sm * cn
-    R[:, 1, 1] = cl * cn - sl * sm * sn
-    R[:, 1, 2] = -sl * cm
-    R[:, 2, 0] = sl * sn - cl * sm * cn
-    R[:, 2, 1] = sl * cn + cl * sm * sn
-    R[:, 2, 2] = cl * cm
-    return R
-
-
-def bryant_angles(R: np.ndarray) -> np.ndarray:
-    """Inverse of :func:`rotation` for |mu| < 90 deg, (N, 3, 3) -> (N, 3) [rad]."""
-    mu = np.arcsin(np.clip(R[:, 0, 2], -1.0, 1.0))
-    lam = np.arctan2(-R[:, 1, 2], R[:, 2, 2])
-    nu = np.arctan2(-R[:, 0, 1], R[:, 0, 0])
-    return np.stack([lam, mu, nu], axis=1)
-
-
 def poses(track: Track) -> np.ndarray:
     """Homogeneous transforms of a track, (N, 4, 4)."""
-    T = np.zeros((len(track.pos), 4, 4))
-    T[:, :3, :3] = rotation(track.ang)
-    T[:, :3, 3] = track.pos
-    T[:, 3, 3] = 1.0
-    return T
-
-
-def _pelvis_x(p: GaitParams, s: Schedule, t: np.ndarray) -> tuple[np.ndarray, ...]:
-    """(6.1), generalised to T1, T3 != T2 (docs/gait.md); reduces to (6.1) when equal."""
-    S, ns = p.dx_p, p.ns
-    x, v, a = np.zeros_like(t), np.zeros_like(t), np.zeros_like(t)
-    # start
-    m = (t >= s.t_start[0]) & (t < s.t_end[0])
-    r, T = p.T1 / p.T2, p.T1
-    u = (t[m] - s.t_start[0]) / T
-    h, c1 = profiles.half_cycloid_start(u), profiles.cycloid(u)
-    x[m] = S / 2 * (r * h[0] + (1 - r) * c1[0])
-    v[m] = S / 2 / T * (r * h[1] + (1 - r) * c1[1])
-    a[m] = S / 2 / T**2 * (r * h[2] + (1 - r) * c1[2])
-    # cruise
-    m = (t >= s.t_end[0]) & (t < s.t_start[-1])
-    x[m] = S / 2 + S * (t[m] - s.t_end[0]) / p.T2
-    v[m] = S / p.T2
-    # stop: time reversal of the start shape
-    m = (t >= s.t_start[-1]) & (t < s.t_end[-1])
-    r, T = p.T3 / p.T2, p.T3
-    w = 1.0 - (t[m] - s.t_start[-1]) / T
-    h, c1 = profiles.half_cycloid_start(w), profiles.cycloid(w)
-    x[m] = (ns - 1) * S - S / 2 * (r * h[0] + (1 - r) * c1[0])
-    v[m] = S / 2 / T * (r * h[1] + (1 - r) * c1[1])
-    a[m] = -S / 2 / T**2 * (r * h[2] + (1 - r) * c1[2])
-    x[t >= s.t_end[-1]] = (ns - 1) * S
-    return x + p.x_pini, v, a
-
-
-def _sway(s: Schedule, t: np.ndarray) -> tuple[np.ndarray, ...]:
-    """Cycloidal transitions between the sway knots."""
-    i = np.clip(np.searchsorted(s.sway_t, t, side="right") - 1, 0, len(s.sway_t) - 2)
-    t0, t1 = s.sway_t[i], s.sway_t[i + 1]
-    y0, y1 = s.sway_y[i], s.sway_y[i + 1]
-    dt = t1 - t0
-    cv, c1, c2 = profiles.cycloid((t - t0) / dt)
-    return y0 + (y1 - y0) * cv, (y1 - y0) * c1 / dt, (y1 - y0) * c2 / dt**2
+    return transform(track.R, track.pos)
 
 
 def _step_bumps(
@@ -172,36 +150,101 @@ def _step_bumps(
     return b0[:, None] * a, (b1 / dt)[:, None] * a, (b2 / dt**2)[:, None] * a
 
 
-def _swing_x(t: np.ndarray, s: Schedule, mine: np.ndarray) -> tuple[np.ndarray, ...]:
-    """Ankle x of one foot: on its footprint, or a cycloid between two during its swings."""
-    lift, end = s.t_lift[mine], s.t_end[mine]
-    x_from, x_to = s.x_from[mine], s.x_to[mine]
-    if len(lift) == 0:
-        z = np.zeros_like(t)
-        return z, z, z
-    k = np.searchsorted(lift, t, side="right") - 1
-    kc = np.clip(k, 0, len(lift) - 1)
-    swinging = (k >= 0) & (t < end[kc])
-    dt = end[kc] - lift[kc]
-    cv, c1, c2 = profiles.cycloid(np.where(swinging, (t - lift[kc]) / dt, 0.0))
-    d = (x_to[kc] - x_from[kc]) * swinging
-    rest = np.where(k >= 0, x_to[kc], 0.0)
-    return np.where(swinging, x_from[kc] + d * cv, rest), d * c1 / dt, d * c2 / dt**2
+def _sway(s: Schedule, t: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Cycloidal transitions between the sway knots."""
+    i = np.clip(np.searchsorted(s.sway_t, t, side="right") - 1, 0, len(s.sway_t) - 2)
+    t0, t1 = s.sway_t[i], s.sway_t[i + 1]
+    y0, y1 = s.sway_y[i], s.sway_y[i + 1]
+    dt = t1 - t0
+    cv, c1, c2 = profiles.cycloid((t - t0) / dt)
+    return y0 + (y1 - y0) * cv, (y1 - y0) * c1 / dt, (y1 - y0) * c2 / dt**2
 
 
-def evaluate(p: GaitParams, t: np.ndarray) -> GaitTrajectory:
-    """The gait's poses and derivatives at times ``t`` [s] (any order, within [0, duration])."""
+def _heading(s: Schedule, t: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Pelvis heading [rad] with derivatives: the mean of the stance feet's headings, held in
+    double support (the one HipYawPitch motor turns both feet symmetrically about the pelvis,
+    so two planted feet fix it) and moved by a cycloid during each swing."""
+    mean = s.stances[:, :, 2].mean(axis=1)  # (ns + 1,)
+    k = np.clip(np.searchsorted(s.t_lift, t, side="right") - 1, 0, len(s.t_lift) - 1)
+    before = t < s.t_lift[0]
+    dt = s.t_end[k] - s.t_lift[k]
+    cv, c1, c2 = profiles.cycloid((t - s.t_lift[k]) / dt)
+    d = np.where(before, 0.0, mean[k + 1] - mean[k])
+    base = np.where(before, mean[0], mean[k])
+    return base + d * cv, d * c1 / dt, d * c2 / dt**2
+
+
+def _planar_rotated(
+    psi: tuple[np.ndarray, ...], o: tuple[np.ndarray, ...]
+) -> tuple[np.ndarray, ...]:
+    """R(psi) o (2-D) and its first two time derivatives, for psi and o given with theirs."""
+    p0, p1, p2 = psi
+    cs, sn = np.cos(p0), np.sin(p0)
+
+    def R(x: np.ndarray) -> np.ndarray:  # R(psi) x
+        return np.stack([cs * x[:, 0] - sn * x[:, 1], sn * x[:, 0] + cs * x[:, 1]], axis=1)
+
+    def dR(x: np.ndarray) -> np.ndarray:  # dR/dpsi x = R(psi + 90 deg) x
+        return np.stack([-sn * x[:, 0] - cs * x[:, 1], cs * x[:, 0] - sn * x[:, 1]], axis=1)
+
+    o0, o1, o2 = o
+    w1, w2 = p1[:, None], p2[:, None]
+    return (
+        R(o0),
+        R(o1) + w1 * dR(o0),
+        R(o2) + 2.0 * w1 * dR(o1) + w2 * dR(o0) - w1**2 * R(o0),
+    )
+
+
+def _world_heading(floor: Floor, psi: tuple[np.ndarray, ...]) -> tuple[np.ndarray, ...]:
+    """World heading of the floor-frame heading psi (with derivatives): equal on a flat
+    floor; on a slope the heading of the floor direction projected on the horizontal."""
+    if floor.flat:
+        return psi
+    Rf = floor.R_world_floor
+
+    def f(a: np.ndarray) -> np.ndarray:
+        d = Rf[:2, :2] @ np.stack([np.cos(a), np.sin(a)])
+        return np.unwrap(np.arctan2(d[1], d[0])) if a.ndim else np.arctan2(d[1], d[0])
+
+    eps = 1e-5
+    p0, p1, p2 = psi
+    f0, fp, fm = f(p0), f(p0 + eps), f(p0 - eps)
+    d1 = (fp - fm) / (2 * eps)
+    d2 = (fp - 2 * f0 + fm) / eps**2
+    return f0, d1 * p1, d2 * p1**2 + d1 * p2
+
+
+def evaluate(plan: FootstepPlan | GaitParams, t: np.ndarray) -> GaitTrajectory:
+    """The walk's poses and derivatives at times ``t`` [s] (any order, within the walk)."""
+    if isinstance(plan, GaitParams):
+        plan = plan_from_params(plan)
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or not np.all(np.isfinite(t)):
         raise ParameterError("t", "array", "sample times must be a finite 1-D array")
-    s = build_schedule(p)
-    ns = p.ns
+    p = plan.body
+    floor = plan.floor
+    Rf = floor.R_world_floor
+    n_up = floor.normal
+    s = build_schedule(plan)
+    ns = plan.ns
     stage_idx = s.stage_index()
     support_sign = np.array([1.0 if sw == "right" else -1.0 for sw in s.swing])  # +1 left support
+    n = len(t)
 
     # ---- pelvis ---------------------------------------------------------------------------
-    x, vx, ax = _pelvis_x(p, s, t)
-    y, vy, ay = _sway(s, t)
+    t_knot = np.r_[s.t_start[0], s.t_end]
+    mid = s.stances[:, :, :2].mean(axis=1)  # (ns + 1, 2)
+    m = knots.evaluate(knots.knot_path(t_knot, mid), t)
+    psi = _heading(s, t)
+    sway = _sway(s, t)
+    zero = np.zeros(n)
+    offset = (
+        np.stack([np.full(n, p.x_pini), p.y_pini + sway[0]], axis=1),
+        np.stack([zero, sway[1]], axis=1),
+        np.stack([zero, sway[2]], axis=1),
+    )
+    o = _planar_rotated(psi, offset)
     amp = np.stack(
         [
             [p.dz_p.values()[i] for i in stage_idx],
@@ -212,37 +255,43 @@ def evaluate(p: GaitParams, t: np.ndarray) -> GaitTrajectory:
         axis=1,
     )
     b0, b1, b2 = _step_bumps(t, s.t_start, s.t_end, amp)
+    horizontal = [mk + ok for mk, ok in zip(m, o, strict=True)]
+    pos = [np.c_[hk, zero] @ Rf.T for hk in horizontal]  # on the floor plane, in the world
+    pos[0][:, 2] += p.z_pini + b0[:, 0]
+    pos[1][:, 2] += b1[:, 0]
+    pos[2][:, 2] += b2[:, 0]
+    yaw_w = _world_heading(floor, psi)
     pelvis = Track(
-        pos=np.stack([x, y, p.z_pini + b0[:, 0]], axis=1),
-        vel=np.stack([vx, vy, b1[:, 0]], axis=1),
-        acc=np.stack([ax, ay, b2[:, 0]], axis=1),
-        ang=np.array([p.lambda_pini, p.mu_pini, p.nu_pini]) + b0[:, 1:],
-        ang_vel=b1[:, 1:],
-        ang_acc=b2[:, 1:],
+        pos[0],
+        pos[1],
+        pos[2],
+        np.array([p.lambda_pini, p.mu_pini, p.nu_pini]) + b0[:, 1:],
+        b1[:, 1:],
+        b2[:, 1:],
+        yaw_w[0],
+        yaw_w[1],
+        yaw_w[2],
+        np.eye(3),
     )
 
     # ---- feet -----------------------------------------------------------------------------
     feet = {}
+    lift = np.asarray(s.lift)
     for side, out_sign in (("left", 1.0), ("right", -1.0)):
         mine = np.array([sw == side for sw in s.swing])
-        n = len(t)
-        pos, vel, acc = np.zeros((n, 3)), np.zeros((n, 3)), np.zeros((n, 3))
-        pos[:, 0], vel[:, 0], acc[:, 0] = _swing_x(t, s, mine)
         steps = np.flatnonzero(mine)
         amp = np.zeros((ns, 5))
         for k in steps:
             i = stage_idx[k]
             amp[k] = (
-                out_sign * p.dy_f.values()[i],
-                p.dz_f.values()[i],
+                p.dy_f.values()[i],
+                lift[k],
                 out_sign * p.dlambda_f.values()[i],
                 p.dmu_f.values()[i],
                 out_sign * p.dnu_f.values()[i],
             )
         f0, f1, f2 = _step_bumps(t, s.t_lift, s.t_end, amp)
-        pos[:, 1], vel[:, 1], acc[:, 1] = out_sign * p.y_fini + f0[:, 0], f1[:, 0], f2[:, 0]
-        pos[:, 2], vel[:, 2], acc[:, 2] = c.FOOT_HEIGHT + f0[:, 1], f1[:, 1], f2[:, 1]
-        feet[side] = Track(pos, vel, acc, f0[:, 2:], f1[:, 2:], f2[:, 2:])
+        feet[side] = _foot_track(t, s, mine, plan.initial(side), Rf, n_up, out_sign, f0, f1, f2)  # type: ignore[arg-type]
 
     # ---- labels ---------------------------------------------------------------------------
     step = np.clip(np.searchsorted(s.t_start, t, side="right") - 1, 0, ns - 1)
@@ -251,19 +300,84 @@ def evaluate(p: GaitParams, t: np.ndarray) -> GaitTrajectory:
     ss = (t >= s.t_lift[step]) & (t < s.t_end[step])
     phase = np.where(ss, support_code[step], 0).astype(np.int8)
     return GaitTrajectory(
-        p, s, t, pelvis, feet["left"], feet["right"], phase, stage.astype(np.int8)
+        plan, s, t, pelvis, feet["left"], feet["right"], phase, stage.astype(np.int8)
     )
 
 
-def sample_times(p: GaitParams, rate: float = DEFAULT_RATE) -> np.ndarray:
-    """Uniform sample times from 0 to the walk's duration (included) [s]."""
+def _foot_track(
+    t: np.ndarray,
+    s: Schedule,
+    mine: np.ndarray,
+    initial: tuple[float, float, float],
+    Rf: np.ndarray,
+    n_up: np.ndarray,
+    out_sign: float,
+    f0: np.ndarray,
+    f1: np.ndarray,
+    f2: np.ndarray,
+) -> Track:
+    """One foot: on its footprint, or from one to the next during its swings."""
+    n = len(t)
+    lift_t, end = s.t_lift[mine], s.t_end[mine]
+    src, dst = s.foot_from[mine], s.foot_to[mine]
+    if len(lift_t):
+        k = np.searchsorted(lift_t, t, side="right") - 1
+        kc = np.clip(k, 0, len(lift_t) - 1)
+        swinging = (k >= 0) & (t < end[kc])
+        dt = end[kc] - lift_t[kc]
+        cv, c1, c2 = profiles.cycloid(np.where(swinging, (t - lift_t[kc]) / dt, 0.0))
+        a = np.where(swinging[:, None], src[kc], np.where((k >= 0)[:, None], dst[kc], initial))
+        d = (dst[kc] - src[kc]) * swinging[:, None]
+        pose = a + d * cv[:, None]
+        dpose = d * (c1 / dt)[:, None]
+        ddpose = d * (c2 / dt**2)[:, None]
+    else:
+        pose = np.tile(np.asarray(initial, dtype=float), (n, 1))
+        dpose = ddpose = np.zeros((n, 3))
+    yaw = (pose[:, 2], dpose[:, 2], ddpose[:, 2])
+    # outward excursion dy_f in the foot's heading frame, then into the world
+    zero = np.zeros(n)
+    lateral = _planar_rotated(
+        yaw,
+        (
+            np.stack([zero, out_sign * f0[:, 0]], 1),
+            np.stack([zero, out_sign * f1[:, 0]], 1),
+            np.stack([zero, out_sign * f2[:, 0]], 1),
+        ),
+    )
+    xyz = [np.c_[pose[:, :2] + lateral[0], zero], np.c_[dpose[:, :2] + lateral[1], zero]]
+    xyz.append(np.c_[ddpose[:, :2] + lateral[2], zero])
+    world = [x @ Rf.T for x in xyz]
+    world[0] = world[0] + n_up * c.FOOT_HEIGHT  # the ankle above the sole, along the normal
+    for w, f in zip(world, (f0, f1, f2), strict=True):
+        w += n_up * f[:, 1:2]  # the lift, along the floor normal
+    return Track(world[0], world[1], world[2], f0[:, 2:], f1[:, 2:], f2[:, 2:], *yaw, Rf)
+
+
+def sample_times(duration: float, rate: float = DEFAULT_RATE) -> np.ndarray:
+    """Uniform sample times from 0 to ``duration`` (included) [s] at ``rate`` [Hz]."""
     if not (rate > 0.0 and np.isfinite(rate)):
         raise ParameterError("rate", rate, "must be a sampling rate > 0 Hz")
-    n = int(np.floor(p.duration * rate + 1e-9)) + 1
-    t = np.arange(n) / rate
-    return t if np.isclose(t[-1], p.duration) else np.append(t, p.duration)
+    if rate > MAX_RATE:
+        raise ProblemSizeError("rate", rate, MAX_RATE, f"must be at most {MAX_RATE:g} Hz")
+    if duration * rate > MAX_SAMPLES:
+        raise ProblemSizeError(
+            "rate",
+            rate,
+            MAX_SAMPLES,
+            f"a {duration:.6g} s walk at {rate:g} Hz would have {duration * rate:.0f} samples; "
+            f"naogait samples at most {MAX_SAMPLES}",
+        )
+    count = int(np.floor(duration * rate + 1e-9)) + 1
+    t = np.arange(count) / rate
+    return t if np.isclose(t[-1], duration) else np.append(t, duration)
 
 
-def generate(p: GaitParams, rate: float = DEFAULT_RATE) -> GaitTrajectory:
-    """Sample the gait at ``rate`` [Hz] (default 100 Hz, NAOqi's 10 ms motion cycle)."""
-    return evaluate(p, sample_times(p, rate))
+def generate(plan: FootstepPlan | GaitParams, rate: float = DEFAULT_RATE) -> GaitTrajectory:
+    """Sample a walk at ``rate`` [Hz] (default 100 Hz, NAOqi's 10 ms motion cycle)."""
+    if isinstance(plan, GaitParams):
+        plan = plan_from_params(plan)
+    return evaluate(plan, sample_times(plan.duration, rate))
+
+
+__all__ = ["DEFAULT_RATE", "PHASES", "SIDES", "GaitTrajectory", "Track", "evaluate", "generate"]

@@ -19,9 +19,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from naogait.gait.trajectory import bryant_angles, rotation
 from naogait.kinematics.leg_ik import leg_ik
 from naogait.model import constants as c
+from naogait.spatial import bryant_angles, rotation
 
 #: Weights of (5.5) and of the elementary gait (free-foot yaw left free).
 WEIGHTS_5_5 = (1.0, 1.0, 1.0)

@@ -6,15 +6,23 @@ step the first support foot, after the last step the last one.
 
 Derivatives: ``qd`` and ``qdd`` by second-order central differences on the sample times
 (``numpy.gradient``, one-sided at the ends).
+
+Checks: position and velocity limits (:class:`LimitViolation`, one entry per run of samples),
+and the coupled IK's residual: a swing-foot orientation error above
+:data:`IK_TOLERANCE` is reported as a violation of kind "ik" (a warning for analysis, a
+refusal for export; docs/inverse-kinematics.md).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, field
+from typing import Final, Literal
 
 import numpy as np
 
-from naogait.gait.trajectory import PHASES, GaitTrajectory, poses
+from naogait.gait.floor import Floor
+from naogait.gait.trajectory import PHASES, GaitTrajectory
 from naogait.kinematics.coupled_ik import (
     WEIGHTS_5_5,
     WEIGHTS_FREE_YAW,
@@ -25,20 +33,56 @@ from naogait.kinematics.coupled_ik import (
 from naogait.model import constants as c
 from naogait.model.posture import posture
 
+#: Largest swing-foot orientation error [rad] the coupled IK may leave (RMS of the weighted
+#: Bryant-angle change, sqrt of the (5.5) residual): beyond it the robot would not perform the
+#: planned foot motion (docs/inverse-kinematics.md, "Tolerance").
+IK_TOLERANCE: Final = math.radians(2.0)
+
+ViolationKind = Literal[
+    "position", "velocity", "ik", "coupling", "transition", "fall", "non-finite", "torque"
+]
+_UNITS: Final = {
+    "position": "rad",
+    "velocity": "rad/s",
+    "ik": "rad",
+    "coupling": "rad",
+    "transition": "s",
+    "fall": "s",
+    "non-finite": "",
+    "torque": "N m",
+}
+
 
 @dataclass(frozen=True)
 class LimitViolation:
-    """One joint outside a limit: ``kind`` is "position" [rad] or "velocity" [rad/s]; the
-    first sample of the violating run (``time`` [s]), the worst ``value`` and the ``limit``."""
+    """One broken limit: ``joint`` (or "torso", "swing foot"), ``kind``, the first sample of
+    the violating run (``time`` [s]), the worst ``value`` and the ``limit`` (units by kind:
+    rad, rad/s, s, N m)."""
 
     joint: str
-    kind: str
+    kind: ViolationKind
     time: float
     value: float
     limit: float
 
     def __str__(self) -> str:
-        unit = "rad" if self.kind == "position" else "rad/s"
+        unit = _UNITS[self.kind]
+        if self.kind == "fall":
+            return f"falls in simulation at t = {self.time:.2f} s"
+        if self.kind == "non-finite":
+            return f"{self.joint} is not a finite number at t = {self.time:.2f} s"
+        if self.kind == "transition":
+            return (
+                f"{self.joint}: the first posture is too far from StandInit for the transition "
+                f"(needs {self.value:.3g} s, has {self.limit:.3g} s)"
+            )
+        if self.kind == "ik":
+            return (
+                f"coupled IK swing-foot orientation error {math.degrees(self.value):.2f} deg at "
+                f"t = {self.time:.2f} s (tolerance {math.degrees(self.limit):.2f} deg)"
+            )
+        if self.kind == "coupling":
+            return f"unequal HipYawPitch angles ({self.value:.3g} rad) at t = {self.time:.2f} s"
         return (
             f"{self.joint} {self.kind} {self.value:.4g} {unit} at t = {self.time:.2f} s "
             f"(limit {self.limit:.4g} {unit})"
@@ -53,8 +97,13 @@ class JointTrajectory:
         t: times [s], (N,).
         q, qd, qdd: angles [rad], velocities [rad/s], accelerations [rad/s^2], (N, 24).
         support_left: (N,) bool, True where the left foot supports.
-        ik: the coupled-IK result (residual (5.5), HipYawPitch mismatch (5.2)).
-        violations: position and velocity limit violations.
+        ik: the coupled-IK result (residual (5.5), HipYawPitch mismatch (5.2)); None for
+            angles that do not come from naogait's IK (recordings, exported files).
+        violations: position, velocity and IK-tolerance violations.
+        floor: the floor the walk is planned on.
+        T_world_support: planned world pose of the support sole per sample (N, 4, 4); None:
+            unknown (the support sole is taken as the world frame, a flat floor).
+        T_world_torso: planned world pose of the torso (N, 4, 4), or None.
     """
 
     t: np.ndarray
@@ -62,15 +111,38 @@ class JointTrajectory:
     qd: np.ndarray
     qdd: np.ndarray
     support_left: np.ndarray
-    ik: CoupledIK
+    ik: CoupledIK | None
     violations: tuple[LimitViolation, ...]
+    floor: Floor = field(default_factory=Floor)
+    T_world_support: np.ndarray | None = None
+    T_world_torso: np.ndarray | None = None
+
+    @property
+    def ik_error(self) -> np.ndarray:
+        """Swing-foot orientation error of the coupled IK per sample [rad] (zeros without IK)."""
+        return np.zeros(len(self.t)) if self.ik is None else np.sqrt(self.ik.residual)
+
+
+def joints_from_angles(t: np.ndarray, q: np.ndarray) -> JointTrajectory:
+    """A joint trajectory from angles alone (a recording, an exported walk): derivatives by
+    central differences, the support foot the lower one in the forward model, no IK, a flat
+    floor; the limits are checked."""
+    from naogait.model import fk
+
+    t = np.asarray(t, dtype=float)
+    q = np.asarray(q, dtype=float)
+    qd = np.gradient(q, t, axis=0, edge_order=2)
+    qdd = np.gradient(qd, t, axis=0, edge_order=2)
+    left_in_right = fk.leg_fk(q, "right").T_sole_swing[:, 2, 3]
+    support_left = left_in_right < 0.0
+    return JointTrajectory(t, q, qd, qdd, support_left, None, check_trajectory(t, q, qd))
 
 
 def support_is_left(traj: GaitTrajectory) -> np.ndarray:
     """Support foot per sample (True = left), see the module docstring."""
     s = traj.schedule
     t = traj.t
-    k = np.clip(np.searchsorted(s.t_end, t, side="right"), 0, traj.params.ns - 1)
+    k = np.clip(np.searchsorted(s.t_end, t, side="right"), 0, traj.plan.ns - 1)
     swing_left = np.array([sw == "left" for sw in s.swing])[k]
     left = ~swing_left
     left[traj.phase == PHASES.index("left")] = True
@@ -80,23 +152,50 @@ def support_is_left(traj: GaitTrajectory) -> np.ndarray:
 
 def arm_swing(traj: GaitTrajectory, amplitude: float, base: np.ndarray) -> np.ndarray:
     """Shoulder pitches [rad], (N, 2) (left, right), swinging opposite to the legs: an arm goes
-    back (pitch up) as its own foot goes forward, by ``amplitude`` [rad] per stride S."""
-    stride = max(traj.params.dx_p, 1e-9)
-    lead = (traj.lfoot.pos[:, 0] - traj.rfoot.pos[:, 0]) / stride
-    if traj.params.dx_p == 0.0:
-        lead = np.zeros_like(lead)
+    back (pitch up) as its own foot goes forward, by ``amplitude`` [rad] per stride: the
+    left foot's lead over the right along the pelvis heading, over the plan's largest lead."""
+    rel = traj.lfoot.pos[:, :2] - traj.rfoot.pos[:, :2]
+    psi = traj.pelvis.yaw
+    lead = rel[:, 0] * np.cos(psi) + rel[:, 1] * np.sin(psi)
+    stride = float(np.abs(lead).max())
+    lead = lead / stride if stride > 1e-6 else np.zeros_like(lead)
     left = base[c.JOINT_INDEX["LShoulderPitch"]] + amplitude * lead
     right = base[c.JOINT_INDEX["RShoulderPitch"]] - amplitude * lead
     return np.stack([left, right], axis=1)
 
 
-def check_trajectory(t: np.ndarray, q: np.ndarray, qd: np.ndarray) -> tuple[LimitViolation, ...]:
-    """Every run of samples outside a position or velocity limit, one entry per run."""
+def check_trajectory(
+    t: np.ndarray,
+    q: np.ndarray,
+    qd: np.ndarray,
+    margin: float = 0.0,
+    ik_error: np.ndarray | None = None,
+) -> tuple[LimitViolation, ...]:
+    """Every run of samples outside a position (less ``margin`` [rad]) or velocity limit, or
+    with a non-finite angle or velocity, or (given the coupled IK's orientation error [rad]
+    per sample) above :data:`IK_TOLERANCE`; one entry per run, sorted by time."""
     found: list[LimitViolation] = []
-    checks = (
-        ("position", q, c.LOWER, c.UPPER),
+    for x in (q, qd):
+        bad_rows = ~np.isfinite(x).all(axis=1)
+        if bad_rows.any():
+            k = int(np.argmax(bad_rows))
+            j = int(np.argmax(~np.isfinite(x[k])))
+            found.append(LimitViolation(c.JOINT_NAMES[j], "non-finite", float(t[k]), 0.0, 0.0))
+    if found:
+        return tuple(found[:1])
+    checks: tuple[tuple[ViolationKind, np.ndarray, np.ndarray, np.ndarray], ...] = (
+        ("position", q, c.LOWER + margin, c.UPPER - margin),
         ("velocity", qd, -c.MAX_VELOCITY, c.MAX_VELOCITY),
     )
+    if ik_error is not None:
+        over = ik_error > IK_TOLERANCE
+        edges = np.flatnonzero(np.diff(np.r_[0, over.astype(int), 0]))
+        for a, b in zip(edges[::2], edges[1::2], strict=True):
+            found.append(
+                LimitViolation(
+                    "swing foot", "ik", float(t[a]), float(ik_error[a:b].max()), IK_TOLERANCE
+                )
+            )
     for kind, x, lo, hi in checks:
         for j, name in enumerate(c.JOINT_NAMES):
             for bound, bad in ((lo[j], x[:, j] < lo[j]), (hi[j], x[:, j] > hi[j])):
@@ -127,13 +226,22 @@ def gait_joints(
     left = support_is_left(traj)
     weights = WEIGHTS_FREE_YAW if traj.params.free_foot_yaw else WEIGHTS_5_5
     ik = solve_coupled(
-        traj.T_world_torso, poses(traj.lfoot), poses(traj.rfoot), left, weights, traj.t
+        traj.T_world_torso,
+        traj.T_world_ankle("left"),
+        traj.T_world_ankle("right"),
+        left,
+        weights,
+        traj.t,
     )
     base = posture(arms_posture).copy()
     for side in ("left", "right"):
         for name in c.LEG_JOINTS[side]:
             base[c.JOINT_INDEX[name]] = 0.0
     q = legs_to_q(ik.q_left, ik.q_right, base)
+    if not np.isfinite(arm_amplitude):
+        from naogait.errors import ParameterError
+
+        raise ParameterError("arm_swing", arm_amplitude, "must be a finite angle")
     if arm_amplitude:
         sw = arm_swing(traj, arm_amplitude, base)
         q[:, c.JOINT_INDEX["LShoulderPitch"]] = sw[:, 0]
@@ -141,4 +249,18 @@ def gait_joints(
     t = traj.t
     qd = np.gradient(q, t, axis=0, edge_order=2)
     qdd = np.gradient(qd, t, axis=0, edge_order=2)
-    return JointTrajectory(t, q, qd, qdd, left, ik, check_trajectory(t, q, qd))
+    err = np.sqrt(ik.residual)
+    T_sole_l, T_sole_r = traj.T_world_sole("left"), traj.T_world_sole("right")
+    T_support = np.where(left[:, None, None], T_sole_l, T_sole_r)
+    return JointTrajectory(
+        t,
+        q,
+        qd,
+        qdd,
+        left,
+        ik,
+        check_trajectory(t, q, qd, ik_error=err),
+        traj.floor,
+        T_support,
+        traj.T_world_torso,
+    )

@@ -24,25 +24,12 @@ from typing import Final
 
 import numpy as np
 
-from naogait.errors import NaogaitError
+from naogait.errors import UnreachableError
 from naogait.model import constants as c
 
 L1: Final = c.THIGH_LENGTH
 L2: Final = c.TIBIA_LENGTH
 _Q = math.pi / 4.0
-
-
-class UnreachableError(NaogaitError, ValueError):
-    """A leg target out of reach: ``time`` [s] of the first bad sample, ``excess`` [m] beyond
-    the stretched (or under the folded) leg, ``side``."""
-
-    def __init__(self, side: str, time: float, excess: float, folded: bool = False) -> None:
-        self.side, self.time, self.excess = side, time, excess
-        what = "closer than the folded" if folded else "beyond the stretched"
-        super().__init__(
-            f"{side} leg target at t = {time:.3f} s is {excess * 1e3:.3f} mm {what} leg "
-            f"({(L1 + L2) * 1e3:.1f} mm hip-to-ankle)"
-        )
 
 
 @dataclass(frozen=True)
@@ -101,11 +88,11 @@ def leg_ik_branches(
     far = d - (L1 + L2)
     if np.any(far > 1e-12):
         k = int(np.argmax(far > 1e-12))
-        raise UnreachableError(side, float(times[k]), float(far[k]))
+        raise UnreachableError(side, float(times[k]), float(far[k]), L1 + L2, folded=False)
     near = abs(L1 - L2) - d
     if np.any(near > 0.0):
         k = int(np.argmax(near > 0.0))
-        raise UnreachableError(side, float(times[k]), float(near[k]), folded=True)
+        raise UnreachableError(side, float(times[k]), float(near[k]), L1 + L2, folded=True)
     cos4 = np.clip((d**2 - L1**2 - L2**2) / (2 * L1 * L2), -1.0, 1.0)
     out = np.empty((len(T), 8, 6))
     for kb, knee in enumerate((np.arccos(cos4), -np.arccos(cos4))):

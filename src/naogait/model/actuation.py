@@ -18,6 +18,10 @@ through :class:`ServoParams`:
   speed; this is its back-EMF), scaled by ``back_emf``;
 * armature = rotor inertia x gear ratio^2 [kg m^2], with an estimated rotor inertia of the
   Nao's small coreless DC motors (:data:`ROTOR_INERTIA`).
+
+The motors' electrical side, for current estimates (:class:`MotorParams`,
+:func:`motor_current`): per joint group a torque constant, a gearbox efficiency and a no-load
+current (docs/simulation.md, "Energy and currents").
 """
 
 from __future__ import annotations
@@ -25,7 +29,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from types import MappingProxyType
-from typing import Final
+from typing import Final, Literal
+
+import numpy as np
 
 from naogait.errors import ParameterError
 from naogait.model import constants as c
@@ -34,12 +40,27 @@ from naogait.model import constants as c
 ROTOR_INERTIA: Final = 2.5e-8
 
 
-def _group(name: str) -> str:
+Group = Literal["leg", "arm", "head"]
+GROUPS: Final[tuple[Group, ...]] = ("leg", "arm", "head")
+
+
+def joint_group(name: str) -> Group:
+    """The servo group of a NAOqi joint: "leg", "arm" or "head"."""
     if "Head" in name:
         return "head"
     if any(k in name for k in ("Shoulder", "Elbow", "Wrist")):
         return "arm"
     return "leg"
+
+
+def _group_table(name: str, table: MappingProxyType[str, float], lo: float = 0.0) -> None:
+    if set(table) != set(GROUPS):
+        raise ParameterError(name, dict(table), "needs exactly the keys leg, arm, head")
+    for k, v in table.items():
+        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+            raise ParameterError(f"{name}.{k}", v, "must be a finite number")
+        if v < lo:
+            raise ParameterError(f"{name}.{k}", v, f"must be >= {lo}")
 
 
 @dataclass(frozen=True)
@@ -67,15 +88,15 @@ class ServoParams:
     def __post_init__(self) -> None:
         for attr in ("kp", "kd"):
             table = getattr(self, attr)
-            if set(table) != {"leg", "arm", "head"}:
-                raise ParameterError(attr, dict(table), "needs exactly the keys leg, arm, head")
-            for k, v in table.items():
-                if not (math.isfinite(v) and v >= 0.0):
-                    raise ParameterError(f"{attr}[{k}]", v, "must be a finite number >= 0")
-        if not (math.isfinite(self.back_emf) and self.back_emf >= 0.0):
-            raise ParameterError("back_emf", self.back_emf, "must be a finite fraction >= 0")
-        if not (math.isfinite(self.rotor_inertia) and self.rotor_inertia >= 0.0):
-            raise ParameterError("rotor_inertia", self.rotor_inertia, "must be >= 0 kg m^2")
+            if not isinstance(table, MappingProxyType):
+                object.__setattr__(self, attr, MappingProxyType(dict(table)))
+            _group_table(attr, getattr(self, attr))
+        for name in ("back_emf", "rotor_inertia"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+                raise ParameterError(name, v, "must be a finite number")
+            if v < 0.0:
+                raise ParameterError(name, v, "must be >= 0")
 
     def __hash__(self) -> int:
         return hash(
@@ -89,11 +110,11 @@ class ServoParams:
 
     def joint_kp(self, joint: str) -> float:
         """Position gain of one joint [N m/rad]."""
-        return float(self.kp[_group(joint)])
+        return float(self.kp[joint_group(joint)])
 
     def joint_kd(self, joint: str) -> float:
         """Derivative gain of one joint's servo [N m s/rad]."""
-        return float(self.kd[_group(joint)])
+        return float(self.kd[joint_group(joint)])
 
     def joint_damping(self, joint: str) -> float:
         """Passive viscous damping of one joint [N m s/rad]: ``back_emf`` times the slope of
@@ -104,3 +125,88 @@ class ServoParams:
     def joint_armature(self, joint: str) -> float:
         """Reflected rotor inertia of one joint [kg m^2]."""
         return self.rotor_inertia * c.JOINTS[joint].gear_ratio ** 2
+
+
+def _mp(d: dict[str, float]) -> MappingProxyType[str, float]:
+    return MappingProxyType(d)
+
+
+@dataclass(frozen=True)
+class MotorParams:
+    """Electrical model of the Nao's DC motors, by joint group ("leg", "arm", "head"), for
+    current estimates. No torque constant is published for the Nao's motors: the defaults are
+    orders of magnitude of 17-22 mm coreless DC motors (docs/simulation.md).
+
+    Attributes:
+        torque_constant: k_t [N m/A] (motor side).
+        efficiency: gearbox efficiency eta in (0, 1] [-].
+        no_load_current: current of the unloaded motor [A].
+    """
+
+    torque_constant: MappingProxyType[str, float] = field(
+        default_factory=lambda: _mp({"leg": 0.0068, "arm": 0.0043, "head": 0.0043})
+    )
+    efficiency: MappingProxyType[str, float] = field(
+        default_factory=lambda: _mp({"leg": 0.8, "arm": 0.8, "head": 0.8})
+    )
+    no_load_current: MappingProxyType[str, float] = field(
+        default_factory=lambda: _mp({"leg": 0.05, "arm": 0.03, "head": 0.03})
+    )
+
+    def __post_init__(self) -> None:
+        for attr in ("torque_constant", "efficiency", "no_load_current"):
+            table = getattr(self, attr)
+            if not isinstance(table, MappingProxyType):
+                object.__setattr__(self, attr, MappingProxyType(dict(table)))
+            _group_table(attr, getattr(self, attr))
+        for k, v in self.torque_constant.items():
+            if v <= 0.0:
+                raise ParameterError(f"torque_constant.{k}", v, "must be > 0 N m/A")
+        for k, v in self.efficiency.items():
+            if not 0.0 < v <= 1.0:
+                raise ParameterError(f"efficiency.{k}", v, "must be in (0, 1]")
+
+    def __hash__(self) -> int:
+        return hash(
+            tuple(
+                tuple(sorted(getattr(self, a).items()))
+                for a in ("torque_constant", "efficiency", "no_load_current")
+            )
+        )
+
+    def per_motor(self, names: tuple[str, ...] = c.MOTOR_NAMES) -> np.ndarray:
+        """(k_t, eta, I0, gear ratio) per motor, shape (len(names), 4)."""
+        return np.array(
+            [
+                (
+                    self.torque_constant[joint_group(n)],
+                    self.efficiency[joint_group(n)],
+                    self.no_load_current[joint_group(n)],
+                    c.JOINTS[n].gear_ratio,
+                )
+                for n in names
+            ]
+        )
+
+
+#: Joint speed [rad/s] over which the gearbox goes from back-driven to driving in the current
+#: model (a regularised friction: at rest the static friction may act either way).
+GEAR_SPEED_SCALE: Final = 0.1
+
+
+def motor_current(
+    tau: np.ndarray, omega: np.ndarray, motors: MotorParams, names: tuple[str, ...] = c.MOTOR_NAMES
+) -> np.ndarray:
+    """Estimated motor current [A] from joint torque tau [N m] and joint speed omega [rad/s],
+    (..., len(names)).
+
+    The gearbox's losses are supplied by the motor when it drives the joint and taken from the
+    load when the joint back-drives it: the motor torque is ``tau / N * eta**-s`` with
+    ``s = tanh(sign(tau) omega / GEAR_SPEED_SCALE)`` (``tau / (N eta)`` driving, ``tau eta / N``
+    back-driven, ``tau / N`` at rest, smoothly in between); the current is
+    ``|tau_motor| / k_t + I0``."""
+    k = motors.per_motor(names)
+    kt, eta, i0, ratio = k[:, 0], k[:, 1], k[:, 2], k[:, 3]
+    s = np.tanh(np.sign(tau) * omega / GEAR_SPEED_SCALE)
+    tau_motor = tau / ratio * eta ** (-s)
+    return np.abs(tau_motor) / kt + i0

@@ -187,17 +187,55 @@ FSR_POSITIONS: Final = MappingProxyType(
         "RFsrRR": (-0.02965, -0.0299),
     }
 )
-FSR_RANGE: Final = (0.0, 25.0)  # measurable force per FSR [N]
+FSR_MAX_FORCE: Final = 25.0  # upper end of each FSR's measurable range [N]
+
+#: ALMemory keys of what naogait's scripts record and read back (NAOqi 2.x names).
+FSR_KEYS: Final = tuple(
+    f"Device/SubDeviceList/{foot}/FSR/{pos}/Sensor/Value"
+    for foot in ("LFoot", "RFoot")
+    for pos in ("FrontLeft", "FrontRight", "RearLeft", "RearRight")
+)
+ALL_LEG_JOINTS: Final = (*LEG_JOINTS["left"], *LEG_JOINTS["right"])
+POSITION_KEYS: Final = MappingProxyType(
+    {j: f"Device/SubDeviceList/{j}/Position/Sensor/Value" for j in JOINT_NAMES}
+)
+CURRENT_KEYS: Final = MappingProxyType(
+    {j: f"Device/SubDeviceList/{j}/ElectricCurrent/Sensor/Value" for j in JOINT_NAMES}
+)
+#: Torso inertial unit: gyroscope [rad/s] and the fused inertial angles [rad].
+GYRO_KEYS: Final = tuple(
+    f"Device/SubDeviceList/InertialSensor/Gyroscope{a}/Sensor/Value" for a in ("X", "Y", "Z")
+)
+ANGLE_KEYS: Final = tuple(
+    f"Device/SubDeviceList/InertialSensor/Angle{a}/Sensor/Value" for a in ("X", "Y")
+)
 
 GRAVITY: Final = 9.81  # [m/s^2]
 
 
+def sole_rect(side: Side) -> tuple[float, float, float, float]:
+    """Sole rectangle (x_min, x_max, y_min, y_max) [m] of one foot in its sole frame (the
+    right foot mirrors the left: y -> -y)."""
+    x0, x1, y0, y1 = SOLE_RECT_LEFT
+    return (x0, x1, y0, y1) if side == "left" else (x0, x1, -y1, -y0)
+
+
 def sole_polygon(side: Side) -> np.ndarray:
     """Corners of the sole rectangle of one foot in its sole frame [m], shape (4, 2), CCW."""
-    x0, x1, y0, y1 = SOLE_RECT_LEFT
-    if side == "right":
-        y0, y1 = -y1, -y0
+    x0, x1, y0, y1 = sole_rect(side)
     return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]])
+
+
+def sole_corners_fsr_order(side: Side) -> np.ndarray:
+    """The sole rectangle's corners in the FSR order (front-left, front-right, rear-left,
+    rear-right) [m], shape (4, 2): each FSR region of the sole holds one corner."""
+    x0, x1, y0, y1 = sole_rect(side)
+    return np.array([[x1, y1], [x1, y0], [x0, y1], [x0, y0]])
+
+
+def fsr_positions(side: Side) -> np.ndarray:
+    """The foot's FSR positions in the FSR order [m] in its sole frame, shape (4, 2)."""
+    return np.array([FSR_POSITIONS[n] for n in FSR_NAMES[side]])
 
 
 def joint_index(name: str) -> int:
@@ -218,7 +256,9 @@ def check_limits(q: np.ndarray, t: np.ndarray | None = None, margin: float = 0.0
     """
     q2 = np.atleast_2d(np.asarray(q, dtype=float))
     if q2.shape[-1] != N_JOINTS:
-        raise ValueError(f"q must have {N_JOINTS} columns, got shape {q2.shape}")
+        from naogait.errors import ParameterError
+
+        raise ParameterError("q", q2.shape, f"must have {N_JOINTS} columns (NAOqi order)")
     lo, hi = LOWER + margin, UPPER - margin
     bad = ~((q2 >= lo) & (q2 <= hi))  # NaN counts as out of range
     if bad.any():

@@ -168,8 +168,6 @@ def _to_body(rec: dict[str, Any]) -> BodyInertial:
     return BodyInertial(rec["body"], joint, rec["link"], mass, com, about_com, inertia_joint)
 
 
-
-
 def is_physical(inertia: np.ndarray, rtol: float = 1e-12) -> bool:
     """True if a 3x3 tensor is symmetric positive definite and obeys the triangle inequality.
 

@@ -12,15 +12,19 @@
   it to put the D term on the error velocity and to add a torque feedforward
   (``ctrl = q* + (kd dq* + tau_ff) / kp``, docs/simulation.md); the joint ranges stay;
 * soles: stiff, over-damped contacts (:data:`SOLE_SOLREF`), the rubber sole's dissipation;
-* a floor plane.
+* the torso's inertial unit: a gyroscope and an accelerometer at the ``imu`` site (the Nao V5
+  InertialSensor position in the torso frame);
+* two push actuators ``push_x``, ``push_y``: a horizontal force [N] on the torso origin in
+  world axes (the robustness trials' pushes; zero otherwise);
+* a floor: a plane, optionally inclined (``floor_quat``), or a height field ``terrain`` of
+  ``hfield`` = (rows, columns, half-sizes x, y [m], height range [m], centre x, y [m]) whose
+  heights the robustness trials set.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from xml.sax.saxutils import quoteattr
-
-import numpy as np
 
 from naogait.errors import ParameterError
 from naogait.model import constants as c
@@ -29,6 +33,11 @@ from naogait.model.actuation import ServoParams
 from naogait.model.inertial import BODIES as INERTIALS
 
 TIMESTEP = 0.002  # [s]
+#: The Nao V5 inertial unit in the torso frame [m] (Aldebaran "Links": InertialSensor).
+IMU_POSITION = (-0.008, 0.00606, 0.027)
+#: Largest push force [N] the push actuators apply.
+PUSH_FORCE_LIMIT = 200.0
+
 #: Contact softness (time constant [s], damping ratio [-]) of every geom: 4 ms is twice the
 #: 2 ms step (MuJoCo's stiffest safe value); the damping ratio 1.5 (over-damped) stands for the
 #: rubber sole's dissipation: at 1.0 the box soles chatter corner to corner under the stiff
@@ -76,16 +85,7 @@ def _geoms(body: str) -> list[str]:
         ]
     if body.endswith("_ankle"):
         side: c.Side = "left" if body[0] == "l" else "right"
-        x0, x1, y0, y1 = (
-            c.SOLE_RECT_LEFT
-            if side == "left"
-            else (
-                c.SOLE_RECT_LEFT[0],
-                c.SOLE_RECT_LEFT[1],
-                -c.SOLE_RECT_LEFT[3],
-                -c.SOLE_RECT_LEFT[2],
-            )
-        )
+        x0, x1, y0, y1 = c.sole_rect(side)
         h = c.SOLE_THICKNESS / 2.0
         sole = (
             f'<geom name="{tree.SOLE_SITE[side]}_geom" type="box" '
@@ -114,13 +114,9 @@ def fsr_zones(side: c.Side) -> dict[str, tuple[float, float, float, float]]:
     """The sole rectangle cut into the 4 regions each FSR senses: (x0, x1, y0, y1) [m] in the
     sole frame, split halfway between the front and rear, and the left and right FSRs; each
     region holds one corner of the sole box."""
-    x0, x1, y0, y1 = (
-        c.SOLE_RECT_LEFT
-        if side == "left"
-        else (c.SOLE_RECT_LEFT[0], c.SOLE_RECT_LEFT[1], -c.SOLE_RECT_LEFT[3], -c.SOLE_RECT_LEFT[2])
-    )
+    x0, x1, y0, y1 = c.sole_rect(side)
     names = c.FSR_NAMES[side]
-    pos = np.array([c.FSR_POSITIONS[n] for n in names])  # FL, FR, RL, RR
+    pos = c.fsr_positions(side)  # FL, FR, RL, RR
     xs = 0.5 * (pos[:2, 0].mean() + pos[2:, 0].mean())
     ys = 0.5 * (pos[[0, 2], 1].mean() + pos[[1, 3], 1].mean())
     # reach 5 mm beyond the sole so that its corners (where MuJoCo puts box-plane contacts)
@@ -144,6 +140,8 @@ def _sensors(motors: list[str]) -> list[str]:
         out.append(f'    <framequat name="{site}_quat" objtype="site" objname="{site}"/>')
     for name in motors:
         out.append(f'    <actuatorfrc name="{name}_torque" actuator="{name}"/>')
+    out.append('    <gyro name="gyro" site="imu"/>')
+    out.append('    <accelerometer name="accelerometer" site="imu"/>')
     out.append("  </sensor>")
     return out
 
@@ -167,6 +165,7 @@ def _body_xml(
     if body.joint is None:
         lines.append(f'{pad}  <freejoint name="root"/>')
         lines.append(f'{pad}  <site name="torso" pos="0 0 0" size="0.005"/>')
+        lines.append(f'{pad}  <site name="imu" pos="{_f(*IMU_POSITION)}" size="0.004"/>')
     elif body.joint not in frozen:
         j = c.JOINTS[body.joint]
         lines.append(
@@ -185,10 +184,24 @@ def _body_xml(
     return lines
 
 
+def _floor_xml(floor_quat: tuple[float, ...], hfield: tuple[float, ...] | None) -> list[str]:
+    common = (
+        f'contype="{_FLOOR[0]}" conaffinity="{_FLOOR[1]}" friction="{FLOOR_FRICTION} 0.005 '
+        f'0.0001" rgba="0.8 0.8 0.8 1" quat="{_f(*floor_quat)}"'
+    )
+    if hfield is None:
+        return [f'    <geom name="floor" type="plane" size="0 0 0.05" {common}/>']
+    # heights 0..range above the geom: centred on z = 0 (a height 0.5 is the nominal floor)
+    pos = _f(hfield[5], hfield[6], -hfield[4] / 2)
+    return [f'    <geom name="floor" type="hfield" hfield="terrain" pos="{pos}" {common}/>']
+
+
 def build_mjcf(
     servo: ServoParams | None = None,
     timestep: float = TIMESTEP,
     frozen: Mapping[str, float] | None = None,
+    floor_quat: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0),
+    hfield: tuple[int, int, float, float, float, float, float] | None = None,
 ) -> str:
     """The Nao V5 MJCF as an XML string.
 
@@ -198,6 +211,11 @@ def build_mjcf(
         frozen: arm and head joints welded at a fixed angle [rad] (no joint, no actuator, no
             torque sensor): what infinitely stiff servos holding a still joint amount to.
             Leg joints cannot be frozen.
+        floor_quat: orientation (w, x, y, z) of the floor (an inclined plane through the
+            origin).
+        hfield: a height-field floor (rows, columns, half-size x [m], half-size y [m], height
+            range [m], centre x [m], centre y [m]) instead of the plane; a height of 0.5 (of
+            the range) is the plane z = 0, the heights start at 0 (set them before use).
     """
     servo = servo or ServoParams()
     frozen = dict(frozen or {})
@@ -220,6 +238,11 @@ def build_mjcf(
             f'kv="{servo.joint_kd(name):.17g}" ctrllimited="false" '
             f'forcerange="{_f(-j.max_torque, j.max_torque)}"/>'
         )
+    for axis, gear in (("x", "1 0 0 0 0 0"), ("y", "0 1 0 0 0 0")):
+        actuators.append(
+            f'    <general name="push_{axis}" site="torso" refsite="world_ref" gear="{gear}" '
+            f'ctrllimited="true" ctrlrange="{_f(-PUSH_FORCE_LIMIT, PUSH_FORCE_LIMIT)}"/>'
+        )
     body_lines = _body_xml(root, servo, 2, frozen, pos=(0.0, 0.0, standing_torso_height()))
     return "\n".join(
         [
@@ -228,11 +251,20 @@ def build_mjcf(
             f'  <option timestep="{timestep:.17g}" integrator="implicitfast" cone="elliptic"/>',
             f'  <default><geom solref="{_f(*SOLE_SOLREF)}" solimp="0.95 0.99 0.001"/></default>',
             '  <visual><global offwidth="1280" offheight="720"/></visual>',
+            *(
+                [
+                    "  <asset>",
+                    f'    <hfield name="terrain" nrow="{int(hfield[0])}" '
+                    f'ncol="{int(hfield[1])}" size="{_f(hfield[2], hfield[3], hfield[4], 0.05)}"/>',
+                    "  </asset>",
+                ]
+                if hfield is not None
+                else []
+            ),
             "  <worldbody>",
             '    <light pos="0 0 3" dir="0 0 -1" directional="true"/>',
-            f'    <geom name="floor" type="plane" size="0 0 0.05" contype="{_FLOOR[0]}" '
-            f'conaffinity="{_FLOOR[1]}" friction="{FLOOR_FRICTION} 0.005 0.0001" '
-            'rgba="0.8 0.8 0.8 1"/>',
+            '    <site name="world_ref" pos="0 0 0" size="0.001"/>',
+            *_floor_xml(floor_quat, hfield),
             *body_lines,
             "  </worldbody>",
             "  <equality>",

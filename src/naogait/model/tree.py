@@ -61,10 +61,8 @@ BODIES: Final[tuple[TreeBody, ...]] = (
     *_side_bodies("left"),
     *_side_bodies("right"),
 )
-BODY_OF_JOINT: Final = {b.joint: b.name for b in BODIES if b.joint is not None}
 SOLE_BODY: Final = {"left": "l_ankle", "right": "r_ankle"}
 SOLE_SITE: Final = {"left": "l_sole", "right": "r_sole"}
-HAND_BODY: Final = {"left": "l_wrist", "right": "r_wrist"}
 
 
 def children(name: str) -> list[TreeBody]:

@@ -11,13 +11,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, fields
 
-import numpy as np
-
 from naogait.errors import NaogaitError, ParameterError
-from naogait.gait import feasibility
-from naogait.gait.params import ANGLE_FIELDS, LENGTH_FIELDS, GaitParams, Staged
-from naogait.gait.trajectory import generate
-from naogait.kinematics.joints import gait_joints
+from naogait.gait import units as u
+from naogait.gait.params import GaitParams, Staged, with_cruise
+from naogait.pipeline import Prepared, prepare
 from naogait.sim.config import SimConfig
 from naogait.sim.playback import simulate_batch
 from naogait.stability.evaluate import sim_stability
@@ -34,30 +31,30 @@ TUNABLE = tuple(
 )
 
 
-def thesis_unit(name: str) -> float:
-    """SI value of one thesis unit of a parameter (mm -> m, deg -> rad, s -> s)."""
-    if name in ANGLE_FIELDS:
-        return float(np.pi / 180.0)
-    return 1e-3 if name in LENGTH_FIELDS else 1.0
+def check_names(names: Sequence[str]) -> tuple[str, ...]:
+    """Validate optimisation variables: known, tunable, each once."""
+    for n in names:
+        if n not in TUNABLE:
+            raise ParameterError("--params", n, f"valid parameters: {', '.join(TUNABLE)}")
+    dup = sorted({n for n in names if list(names).count(n) > 1})
+    if dup:
+        raise ParameterError("--params", dup[0], "is given more than once")
+    if not names:
+        raise ParameterError("--params", "", "name at least one parameter")
+    return tuple(names)
 
 
 def with_variable(p: GaitParams, name: str, value: float) -> GaitParams:
     """Set a parameter, given in thesis units (mm, deg, s). A staged parameter gets ``value``
-    as its cruise value and keeps the proportion of its start/stop values (the lateral sway
-    keeps start = stop = cruise / 2 when it was so; a zero parameter gets the value in every
-    stage, the sway half of it at start and stop)."""
+    as its cruise value and keeps the proportion of its start/stop values
+    (:func:`naogait.gait.params.with_cruise`)."""
     if name not in TUNABLE:
         raise ParameterError("params", name, f"valid parameters: {', '.join(TUNABLE)}")
-    si = value * thesis_unit(name)
+    si = u.from_units(name, value, "thesis")
     old = getattr(p, name)
     if not isinstance(old, Staged):
         return p.replace(**{name: si})
-    if old.cruise != 0.0:
-        k = si / old.cruise
-        new = Staged(old.start * k, si, old.stop * k)
-    else:
-        new = Staged(si / 2, si, si / 2) if name == "dy_p" else Staged(si, si, si)
-    return p.replace(**{name: new})
+    return p.replace(**{name: with_cruise(name, old, si)})
 
 
 @dataclass(frozen=True)
@@ -74,24 +71,22 @@ class Evaluation:
 def evaluate(
     params: Sequence[GaitParams], threads: int = 2, cfg: SimConfig | None = None
 ) -> list[Evaluation]:
-    """Simulate the gaits in parallel batches and score them."""
+    """Simulate the gaits in parallel batches and score them (see the module docstring)."""
     out: list[Evaluation | None] = [None] * len(params)
-    jobs, trajs, idx = [], [], []
+    jobs: list[Prepared] = []
+    idx: list[int] = []
     for k, p in enumerate(params):
         try:
-            traj = generate(p)
-            feasibility.check(traj)
-            jobs.append(gait_joints(traj))
-            trajs.append(traj)
+            jobs.append(prepare(p))
             idx.append(k)
         except NaogaitError as exc:
             out[k] = Evaluation(PENALTY_MM * 2, 0.0, 0.0, True, str(exc))
-    results = simulate_batch(jobs, cfg, threads=threads) if jobs else []
-    for k, traj, r in zip(idx, trajs, results, strict=True):
-        rep = sim_stability(r, traj)
+    results = simulate_batch([j.joints for j in jobs], cfg, threads=threads) if jobs else []
+    for k, g, r in zip(idx, jobs, results, strict=True):
+        rep = sim_stability(r, g.trajectory)
         right, left = rep.delta_w["right"] * 1e3, rep.delta_w["left"] * 1e3
         if r.fell:
-            lost = traj.params.duration - r.t_fall
+            lost = g.spec.plan.duration - r.t_fall
             out[k] = Evaluation(
                 PENALTY_MM + 100.0 * lost, right, left, True, f"fell at {r.t_fall:.2f} s"
             )

@@ -19,10 +19,12 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import differential_evolution
 
+from naogait import __version__
 from naogait.errors import ParameterError
 from naogait.gait.params import GaitParams
-from naogait.optimize.objective import TUNABLE, Evaluation, evaluate, with_variable
+from naogait.optimize.objective import Evaluation, check_names, evaluate, with_variable
 from naogait.sim.config import SimConfig
+from naogait.sim.model import sim_model
 
 #: Default bounds of the chapter-7 variables [mm or deg]; other parameters need --bounds.
 DEFAULT_BOUNDS = {
@@ -45,38 +47,51 @@ class SearchResult:
     evaluations: int
 
 
-#: Version of the simulation model; results files record it, so that evaluations made with
-#: an earlier model (servos, contacts) are not resumed.
-SIM_MODEL_VERSION = 2
-
-
-def context_of(base: GaitParams, cfg: SimConfig | None) -> str:
-    """What an evaluation depends on besides the point: the base gait, the simulation settings
-    and the simulation model's version (a short digest)."""
-    text = f"{SIM_MODEL_VERSION}|{base!r}|{cfg or SimConfig()!r}"
+def context_of(base: GaitParams, cfg: SimConfig | None, extra: str = "") -> str:
+    """What an evaluation depends on besides the point (a short digest): the base gait, the
+    simulation settings, the compiled simulation model (its MJCF) and naogait's version."""
+    cfg = cfg or SimConfig()
+    model = sim_model(cfg.servo, cfg.timestep).digest
+    text = f"{__version__}|{model}|{cfg.digest()}|{base!r}|{extra}"
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
 class ResultsFile:
     """JSON lines ``{"x": [...], "objective": ..., ...}``; a cache keyed by the rounded point.
 
-    Records of other variables or of another ``context`` (base gait, simulation settings or
-    model version, :func:`context_of`) are kept in the file but not reused."""
+    Records of other variables or of another ``context`` (:func:`context_of`) are kept in the
+    file but not reused. Lines that cannot be read (a truncated last line after a full disk,
+    a foreign file) are skipped and counted in :attr:`skipped`; the good ones are kept."""
 
     def __init__(self, path: Path | None, names: Sequence[str], context: str = "") -> None:
         self.path, self.names, self.context = path, tuple(names), context
         self.cache: dict[tuple[float, ...], Evaluation] = {}
+        self.skipped = 0
         if path is not None and path.exists():
-            for line in path.read_text().splitlines():
-                rec = json.loads(line)
-                if tuple(rec["names"]) == self.names and rec.get("context", "") == context:
-                    self.cache[self.key(rec["x"])] = Evaluation(
-                        rec["objective"],
-                        rec["delta_w_right"],
-                        rec["delta_w_left"],
-                        rec["fell"],
-                        rec.get("note", ""),
+            from naogait.files import read_text
+
+            for line in read_text(path, "results file", 1 << 30).splitlines():
+                if not line.strip():
+                    continue
+                try:
+                    rec = json.loads(line)
+                    if tuple(rec["names"]) != self.names or rec.get("context", "") != context:
+                        continue
+                    x = [float(v) for v in rec["x"]]
+                    e = Evaluation(
+                        float(rec["objective"]),
+                        float(rec["delta_w_right"]),
+                        float(rec["delta_w_left"]),
+                        bool(rec["fell"]),
+                        str(rec.get("note", "")),
                     )
+                except (ValueError, KeyError, TypeError):
+                    self.skipped += 1
+                    continue
+                if len(x) != len(self.names):
+                    self.skipped += 1
+                    continue
+                self.cache[self.key(x)] = e
 
     @staticmethod
     def key(x: Sequence[float]) -> tuple[float, ...]:
@@ -125,20 +140,22 @@ def search(
     """Differential evolution over ``names`` within ``bounds`` (thesis units) using at most
     ``budget`` simulated walks (populations of up to 5 x dims, each simulated as one batch,
     with ``cfg``)."""
-    for n in names:
-        if n not in TUNABLE:
-            raise ParameterError("params", n, f"valid parameters: {', '.join(TUNABLE)}")
+    check_names(names)
     if len(bounds) != len(names):
         raise ParameterError(
             "bounds", list(bounds), f"needs one (low, high) per parameter ({len(names)})"
         )
     for n, (lo, hi) in zip(names, bounds, strict=True):
-        if not lo < hi:
-            raise ParameterError(f"bounds[{n}]", (lo, hi), "needs low < high")
+        if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+            raise ParameterError(f"bounds[{n}]", (lo, hi), "needs finite low < high")
     if budget < 4:
         raise ParameterError("budget", budget, "must be at least 4 simulated walks")
+    if budget > 1_000_000:
+        raise ParameterError("budget", budget, "must be at most 1000000 simulated walks")
     store = ResultsFile(results, names, context_of(base, cfg))
     log = progress or (lambda msg: print(msg, file=sys.stderr))
+    if store.skipped:
+        log(f"skipped {store.skipped} unreadable line(s) of {results}")
     count = [0]
 
     def batch(X: np.ndarray) -> np.ndarray:

@@ -12,6 +12,7 @@ from itertools import combinations
 
 import numpy as np
 
+from naogait.gait import units as u
 from naogait.gait.params import GaitParams
 from naogait.optimize.objective import CANDIDATES, Evaluation, evaluate, with_variable
 from naogait.sim.config import SimConfig
@@ -42,8 +43,7 @@ def _moved(p: GaitParams, name: str, sign: int, steps: dict[str, float]) -> Gait
 
 
 def _cruise(p: GaitParams, name: str) -> float:
-    v = getattr(p, name).cruise
-    return float(v * (57.29577951308232 if name.startswith("dlambda") else 1e3))
+    return u.to_units(name, getattr(p, name).cruise, "thesis")
 
 
 def sensitivity(

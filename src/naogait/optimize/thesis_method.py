@@ -18,10 +18,12 @@ TABLE_7_2_POINTS = TABLE_7_2[:, :2].copy()
 
 @dataclass(frozen=True)
 class ThesisOptimisation:
-    """Points (n, 2) [thesis units], their evaluations, the fit, the optimum gait and its score."""
+    """Points (n, 2) [thesis units], their gaits and evaluations, the fit, the optimum gait
+    and its score."""
 
     names: tuple[str, str]
     points: np.ndarray
+    gaits: tuple[GaitParams, ...]
     evaluations: tuple[Evaluation, ...]
     fit: ParaboloidFit
     optimum: GaitParams
@@ -44,5 +46,5 @@ def thesis_optimisation(
     w1, w2 = fitted.optimum
     best = with_variable(with_variable(base, names[0], w1), names[1], w2)
     return ThesisOptimisation(
-        names, points, tuple(evals), fitted, best, evaluate([best], threads, cfg)[0]
+        names, points, tuple(gaits), tuple(evals), fitted, best, evaluate([best], threads, cfg)[0]
     )

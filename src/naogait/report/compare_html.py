@@ -8,7 +8,8 @@ import html
 
 import numpy as np
 
-from naogait.report.compare import GaitRun, explanation
+from naogait.pipeline import GaitRun
+from naogait.report.compare import explanation
 from naogait.report.figures import new_figure, png_bytes
 
 

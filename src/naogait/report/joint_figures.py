@@ -51,8 +51,9 @@ def joints_figure(jt: JointTrajectory, title: str = "") -> Figure:
             if col == 0:
                 ax.set_ylabel("deg", fontsize=7)
     ax = fig.add_subplot(grid[6:, 2:])
-    ax.plot(jt.t, jt.ik.residual, label="free-foot orientation error (5.5) [rad²]")
-    ax.plot(jt.t, jt.ik.hyp_mismatch**2, label="12-DOF HipYawPitch mismatch² (5.2) [rad²]")
+    mismatch = np.zeros(len(jt.t)) if jt.ik is None else jt.ik.hyp_mismatch
+    ax.plot(jt.t, jt.ik_error**2, label="free-foot orientation error (5.5) [rad²]")
+    ax.plot(jt.t, mismatch**2, label="12-DOF HipYawPitch mismatch² (5.2) [rad²]")
     ax.set_xlabel("t [s]")
     ax.set_yscale("symlog", linthresh=1e-8)
     ax.legend(fontsize=8)
@@ -60,7 +61,7 @@ def joints_figure(jt: JointTrajectory, title: str = "") -> Figure:
     ax.set_title("coupled IK (one HipYawPitch motor)", fontsize=9)
     ax = fig.add_subplot(grid[6:, :2])
     ax.plot(jt.t, np.degrees(jt.q[:, c.JOINT_INDEX["LHipYawPitch"]]), label="HipYawPitch (shared)")
-    ax.plot(jt.t, np.degrees(jt.ik.hyp_mismatch), label="12-DOF mismatch")
+    ax.plot(jt.t, np.degrees(mismatch), label="12-DOF mismatch")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("deg")
     ax.legend(fontsize=8)

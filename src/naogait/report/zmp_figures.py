@@ -7,16 +7,19 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 
+from naogait.dynamics.gait_dynamics import GaitDynamics
 from naogait.dynamics.margin import sole_corners
 from naogait.gait.schedule import Footprint
 from naogait.model import constants as c
 from naogait.report.figures import new_figure
+from naogait.spatial import rot_z
 
 
 def draw_footprints(ax: Axes, footprints: tuple[Footprint, ...]) -> None:
     """Sole rectangles of every footprint, in mm, on a top view."""
     for fp in footprints:
         T = np.eye(4)
+        T[:3, :3] = rot_z(fp.yaw)
         T[:3, 3] = (fp.x, fp.y, 0.0)
         corners = sole_corners(T[None], "left" if fp.side == "left" else "right")[0] * 1e3
         colour = "tab:blue" if fp.side == "left" else "tab:red"
@@ -38,15 +41,9 @@ def zmp_path_axes(
     ax.legend(fontsize=7)
 
 
-def zmp_figure(
-    t: np.ndarray,
-    zmp: np.ndarray,
-    com: np.ndarray,
-    tau: np.ndarray,
-    margin: np.ndarray,
-    footprints: tuple[Footprint, ...],
-    title: str,
-) -> Figure:
+def zmp_figure(d: GaitDynamics, footprints: tuple[Footprint, ...], title: str) -> Figure:
+    """Model ZMP and COM paths over the footprints, leg torques and the ZMP margin."""
+    t, zmp, com, tau, margin = d.t, d.zmp, d.com, d.tau, d.margin
     fig = new_figure(13.0, 10.0)
     grid = fig.add_gridspec(3, 2)
     zmp_path_axes(

@@ -1,24 +1,24 @@
-"""Simulation settings (frozen, validated) and the motor model used for current estimates."""
+"""Simulation settings (frozen, validated), and their TOML files (``--sim-config FILE``).
+
+A settings file holds any of the :class:`SimConfig` fields (SI units; ``fall_tilt`` in
+degrees, as ``fall_tilt_deg``), a ``[servo]`` table (``kp``, ``kd`` as ``{leg, arm, head}``
+tables, ``back_emf``, ``rotor_inertia``) and a ``[motors]`` table (``torque_constant``,
+``efficiency``, ``no_load_current`` as ``{leg, arm, head}`` tables); unknown keys are errors.
+"""
 
 from __future__ import annotations
 
+import hashlib
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
 from types import MappingProxyType
+from typing import Any
 
 from naogait.errors import ParameterError
-from naogait.model.actuation import ServoParams
-
-#: Estimated motor data per joint group (no torque constant is published for the Nao's
-#: motors): torque constant [N m/A], gearbox efficiency [-], no-load current [A].
-#: Orders of magnitude of 17-22 mm coreless DC motors; docs/simulation.md.
-MOTOR_CONSTANTS = MappingProxyType(
-    {
-        "leg": (0.0068, 0.8, 0.05),
-        "arm": (0.0043, 0.8, 0.03),
-        "head": (0.0043, 0.8, 0.03),
-    }
-)
+from naogait.files import read_toml, strict_keys
+from naogait.model import constants as c
+from naogait.model.actuation import GROUPS, MotorParams, ServoParams
 
 
 @dataclass(frozen=True)
@@ -40,7 +40,7 @@ class SimConfig:
         freeze_still_joints: weld the arm and head joints whose target never moves at that
             angle (rigid, as infinitely stiff servos would hold them; their torque and current
             are the feedforward's); a quarter less work per physics step.
-        motor_constants: per group (torque constant [N m/A], efficiency, no-load current [A]).
+        motors: the motors' electrical model for current estimates.
     """
 
     timestep: float = 0.002
@@ -49,38 +49,110 @@ class SimConfig:
     record_rate: float = 100.0
     fall_tilt: float = math.radians(45.0)
     fall_height: float = 0.6
-    fsr_max: float = 25.0
+    fsr_max: float = c.FSR_MAX_FORCE
     servo: ServoParams = field(default_factory=ServoParams)
     feedforward: bool = True
     freeze_still_joints: bool = True
-    motor_constants: MappingProxyType[str, tuple[float, float, float]] = field(
-        default_factory=lambda: MOTOR_CONSTANTS
-    )
+    motors: MotorParams = field(default_factory=MotorParams)
 
     def __post_init__(self) -> None:
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if f.name in ("feedforward", "freeze_still_joints"):
+                if not isinstance(v, bool):
+                    raise ParameterError(f.name, v, "must be true or false")
+            elif f.name not in ("servo", "motors"):
+                if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+                    raise ParameterError(f.name, v, "must be a finite number")
         if not (0.0 < self.timestep <= 0.002):
             raise ParameterError("timestep", self.timestep, "must be in (0, 0.002] s")
         for name in ("control_rate", "record_rate"):
             v = getattr(self, name)
-            if not (v > 0.0 and math.isfinite(v)):
-                raise ParameterError(name, v, "must be a rate > 0 Hz")
-        if not (self.settle >= 0.0 and math.isfinite(self.settle)):
-            raise ParameterError("settle", self.settle, "must be a duration >= 0 s")
+            if not (0.0 < v <= 1.0 / self.timestep):
+                raise ParameterError(
+                    name, v, f"must be a rate in (0, {1.0 / self.timestep:g}] Hz (one per step)"
+                )
+        if not (0.0 <= self.settle <= 10.0):
+            raise ParameterError("settle", self.settle, "must be a duration in [0, 10] s")
         if not (0.0 < self.fall_tilt < math.pi):
             raise ParameterError("fall_tilt", self.fall_tilt, "must be in (0, pi) rad")
         if not (0.0 < self.fall_height < 1.0):
             raise ParameterError("fall_height", self.fall_height, "must be a fraction in (0, 1)")
         if not (self.fsr_max > 0.0):
             raise ParameterError("fsr_max", self.fsr_max, "must be > 0 N")
-        for group, (kt, eta, i0) in self.motor_constants.items():
-            if not (kt > 0 and 0 < eta <= 1 and i0 >= 0):
-                raise ParameterError(
-                    f"motor_constants[{group}]",
-                    (kt, eta, i0),
-                    "needs k_t > 0 N m/A, 0 < efficiency <= 1, I0 >= 0 A",
-                )
+        if not isinstance(self.servo, ServoParams):
+            raise ParameterError("servo", self.servo, "must be a ServoParams")
+        if not isinstance(self.motors, MotorParams):
+            raise ParameterError("motors", self.motors, "must be a MotorParams")
 
     @property
     def substeps(self) -> int:
         """Physics steps per recorded sample."""
         return max(1, round(1.0 / (self.record_rate * self.timestep)))
+
+    def replace(self, **changes: Any) -> SimConfig:
+        """A copy with some fields changed (validated again)."""
+        return replace(self, **changes)
+
+    def digest(self) -> str:
+        """A short digest of every setting (for caches of simulated results)."""
+        return hashlib.sha256(repr(self).encode()).hexdigest()[:16]
+
+
+_SERVO_KEYS = ("kp", "kd", "back_emf", "rotor_inertia")
+_MOTOR_KEYS = ("torque_constant", "efficiency", "no_load_current")
+_TOP_KEYS = (
+    "timestep",
+    "control_rate",
+    "settle",
+    "record_rate",
+    "fall_tilt_deg",
+    "fall_height",
+    "fsr_max",
+    "feedforward",
+    "freeze_still_joints",
+    "servo",
+    "motors",
+)
+
+
+def _groups(table: Any, name: str) -> MappingProxyType[str, float]:
+    if not isinstance(table, dict):
+        raise ParameterError(name, table, "must be a table { leg = ..., arm = ..., head = ... }")
+    strict_keys(table, GROUPS, name)
+    missing = [g for g in GROUPS if g not in table]
+    if missing:
+        raise ParameterError(name, table, f"misses {', '.join(missing)}")
+    return MappingProxyType(dict(table))
+
+
+def sim_config_from_dict(data: dict[str, Any], where: str = "simulation settings") -> SimConfig:
+    """SimConfig from a parsed settings table (see the module docstring)."""
+    strict_keys(data, _TOP_KEYS, where)
+    kwargs: dict[str, Any] = {k: v for k, v in data.items() if k not in ("servo", "motors")}
+    if "fall_tilt_deg" in kwargs:
+        v = kwargs.pop("fall_tilt_deg")
+        if isinstance(v, bool) or not isinstance(v, int | float):
+            raise ParameterError("fall_tilt_deg", v, "must be a number of degrees")
+        kwargs["fall_tilt"] = math.radians(v)
+    if "servo" in data:
+        servo = data["servo"]
+        if not isinstance(servo, dict):
+            raise ParameterError("servo", servo, "must be a [servo] table")
+        strict_keys(servo, _SERVO_KEYS, f"[servo] of {where}")
+        sk: dict[str, Any] = {
+            k: _groups(v, f"servo.{k}") if k in ("kp", "kd") else v for k, v in servo.items()
+        }
+        kwargs["servo"] = ServoParams(**sk)
+    if "motors" in data:
+        motors = data["motors"]
+        if not isinstance(motors, dict):
+            raise ParameterError("motors", motors, "must be a [motors] table")
+        strict_keys(motors, _MOTOR_KEYS, f"[motors] of {where}")
+        kwargs["motors"] = MotorParams(**{k: _groups(v, f"motors.{k}") for k, v in motors.items()})
+    return SimConfig(**kwargs)
+
+
+def load_sim_config(path: str | Path) -> SimConfig:
+    """Read a simulation settings file (TOML)."""
+    return sim_config_from_dict(read_toml(path, "simulation settings"), str(path))

@@ -1,10 +1,10 @@
-"""Energy and estimated motor currents of a simulated walk, and real-robot current logs.
+"""Energy and estimated motor currents of a simulated walk, and charge per step and phase.
 
 Per motor, from the actuator torque tau [N m] and the joint velocity w [rad/s] at every physics
 step: mechanical power tau w [W], energy E = integral |tau w| dt [J], and integral tau^2 dt
-[N^2 m^2 s]. Current: I = |tau| / (N k_t eta) + I0 with the gear ratio N, an estimated torque
-constant k_t and efficiency eta, and the no-load current I0 (:data:`config.MOTOR_CONSTANTS`,
-overridable: no torque constant is published for the Nao's motors).
+[N^2 m^2 s]. Current: the motor model of :func:`naogait.model.actuation.motor_current`
+(direction-dependent gearbox efficiency, torque constant, no-load current; estimates, no
+torque constant is published for the Nao's motors). Charge = integral I dt [A s].
 """
 
 from __future__ import annotations
@@ -13,10 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from naogait.errors import ParameterError
 from naogait.model import constants as c
-from naogait.model.actuation import _group
-from naogait.sim.config import SimConfig
+from naogait.model.actuation import MotorParams, motor_current
 
 
 @dataclass(frozen=True)
@@ -37,18 +35,18 @@ class Energy:
     total_energy: float
     total_charge: float
 
+    @property
+    def leg_motors(self) -> np.ndarray:
+        """Indices of the leg motors in :attr:`motors`."""
+        legs = set(c.ALL_LEG_JOINTS)
+        return np.array([k for k, n in enumerate(self.motors) if n in legs])
 
-def motor_current(tau: np.ndarray, cfg: SimConfig) -> np.ndarray:
-    """Estimated current [A] of each motor from its joint torque [N m], (..., 23)."""
-    k = np.array([cfg.motor_constants[_group(n)] for n in c.MOTOR_NAMES])
-    ratio = np.array([c.JOINTS[n].gear_ratio for n in c.MOTOR_NAMES])
-    return np.abs(tau) / (ratio * k[:, 0] * k[:, 1]) + k[:, 2]
 
-
-def energy_from_steps(tau: np.ndarray, w: np.ndarray, cfg: SimConfig, sub: int) -> Energy:
-    """tau, w: (S, 23) at every physics step; current recorded every ``sub`` steps."""
-    dt = cfg.timestep
-    current = motor_current(tau, cfg)
+def energy_from_steps(
+    tau: np.ndarray, w: np.ndarray, dt: float, motors: MotorParams, sub: int
+) -> Energy:
+    """tau, w: (S, 23) at every physics step of ``dt`` [s]; current recorded every ``sub``."""
+    current = motor_current(tau, w, motors)
     e = np.abs(tau * w).sum(axis=0) * dt
     charge = current.sum(axis=0) * dt
     return Energy(
@@ -62,29 +60,41 @@ def energy_from_steps(tau: np.ndarray, w: np.ndarray, cfg: SimConfig, sub: int) 
     )
 
 
-def read_current_log(path: str) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-    """A real-robot log of joint currents: a ``time`` column [s] and, per joint, a column named
-    after the joint or after its ALMemory key
-    ``Device/SubDeviceList/<Joint>/ElectricCurrent/Sensor/Value`` [A]."""
-    try:
-        data = np.genfromtxt(
-            path, delimiter=",", names=True, dtype=float, encoding="utf-8", deletechars=""
-        )
-    except (OSError, ValueError) as exc:
-        raise ParameterError("current log", path, f"cannot be read as CSV ({exc})") from None
-    names = data.dtype.names or ()
-    if "time" not in names:
-        raise ParameterError("current log", path, "needs a 'time' column in seconds")
-    out = {}
-    for joint in c.JOINT_NAMES:
-        for col in (
-            joint,
-            f"Device/SubDeviceList/{joint}/ElectricCurrent/Sensor/Value",
-            f"{joint}/ElectricCurrent",
-        ):
-            if col in names:
-                out[joint] = np.atleast_1d(data[col]).astype(float)
-    if not out:
-        raise ParameterError("current log", path, "has no ElectricCurrent column of any joint")
-    t = np.atleast_1d(data["time"]).astype(float)
-    return t - t[0], out
+def charge_between(
+    t: np.ndarray, current: np.ndarray, t0: np.ndarray, t1: np.ndarray
+) -> np.ndarray:
+    """Charge [A s] of each column of ``current`` (M, J) sampled at times ``t`` (M,) over the
+    intervals [t0_k, t1_k), (K, J) (rectangle rule on the sample spacing)."""
+    dt = np.gradient(t) if len(t) > 1 else np.ones(1)
+    csum = np.vstack([np.zeros(current.shape[1]), np.cumsum(current * dt[:, None], axis=0)])
+    a = np.searchsorted(t, t0, side="left")
+    b = np.searchsorted(t, t1, side="left")
+    return csum[b] - csum[a]
+
+
+@dataclass(frozen=True)
+class PhaseCharge:
+    """Charge per step [A s] (steps, motors), split into its double-support part and its
+    single-support part, plus the phases before the first and after the last step."""
+
+    step_total: np.ndarray
+    step_double: np.ndarray
+    step_single: np.ndarray
+    before: np.ndarray
+    after: np.ndarray
+
+
+def charge_per_phase(
+    t: np.ndarray,
+    current: np.ndarray,
+    t_start: np.ndarray,
+    t_lift: np.ndarray,
+    t_end: np.ndarray,
+) -> PhaseCharge:
+    """Split the charge of currents (M, J) at times t (M,) by the steps' phases: double
+    support [t_start, t_lift), single support [t_lift, t_end), before and after the steps."""
+    dbl = charge_between(t, current, t_start, t_lift)
+    sgl = charge_between(t, current, t_lift, t_end)
+    before = charge_between(t, current, np.array([-np.inf]), t_start[:1])[0]
+    after = charge_between(t, current, t_end[-1:], np.array([np.inf]))[0]
+    return PhaseCharge(dbl + sgl, dbl, sgl, before, after)

@@ -28,7 +28,9 @@ _RHYP = c.JOINT_INDEX["RHipYawPitch"]
 def joint_feedforward(jt: JointTrajectory, sim: SimModel) -> np.ndarray:
     """Feedforward joint torques [N m], (N, 24), at the trajectory's samples (RHipYawPitch's
     own torque, before it is added to the LHipYawPitch motor's)."""
-    tau, _, _ = split_torques(jt.q, jt.qd, jt.qdd, jt.support_left, sim.armature)
+    tau, _, _ = split_torques(
+        jt.q, jt.qd, jt.qdd, jt.support_left, sim.armature, jt.T_world_support
+    )
     return tau + sim.damping * jt.qd
 
 

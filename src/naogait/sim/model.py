@@ -1,23 +1,31 @@
-"""A compiled MuJoCo Nao with the index maps the simulation needs (built once, reused).
+"""A compiled MuJoCo Nao with the index maps the simulation needs.
 
-A model may weld still arm and head joints (``frozen``): the playback does so for every such
-joint whose target never moves (``SimConfig.freeze_still_joints``), which removes up to 12 of
-the 30 degrees of freedom and about a quarter of each physics step's cost
-(docs/simulation.md, "Still joints").
+Models are compiled once per argument set and cached; :func:`sim_model` hands out a *copy*
+of the cached model each time, so that a caller who changes it (a perturbed trial, a viewer)
+cannot change the next caller's robot. A model may weld still arm and head joints
+(``frozen``): the playback does so for every such joint whose target never moves
+(``SimConfig.freeze_still_joints``), which removes up to 12 of the 30 degrees of freedom and
+about a quarter of each physics step's cost (docs/simulation.md, "Still joints").
 """
 
 from __future__ import annotations
 
+import copy
+import hashlib
 from dataclasses import dataclass
 from functools import lru_cache
 
 import mujoco
 import numpy as np
 
+from naogait.errors import ModelDataError
 from naogait.model import constants as c
 from naogait.model import fk
 from naogait.model.actuation import ServoParams
 from naogait.model.mjcf import TIMESTEP, build_mjcf
+from naogait.spatial import matrix_to_quat, quat_to_matrix
+
+_STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
 @dataclass(frozen=True)
@@ -25,25 +33,33 @@ class SimModel:
     """MuJoCo model plus index arrays (index -1: the joint is frozen, or has no motor).
 
     Attributes:
-        model: the compiled ``mujoco.MjModel``.
+        model: the compiled ``mujoco.MjModel`` (this caller's own copy).
         qpos_idx: qpos address of each NAOqi joint, shape (24,).
         qvel_idx: qvel address of each NAOqi joint, shape (24,).
         ctrl_idx: for each NAOqi joint, its actuator index, or -1 for RHipYawPitch (driven
             through the coupling) and frozen joints, (24,).
+        n_motors: the motor actuators (the first n_motors controls); push_ctrl: the two
+            push actuators' control indices (x, y).
         torso_body: body id of the torso.
         frozen: the welded joints and their angles [rad], as (name, angle) pairs.
         armature: reflected rotor inertia of each NAOqi joint [kg m^2], (24,).
         damping: passive damping of each NAOqi joint [N m s/rad], (24,).
+        sensors: sensor name -> slice of the sensor data.
+        digest: a digest of the MJCF the model was compiled from.
     """
 
     model: mujoco.MjModel
     qpos_idx: np.ndarray
     qvel_idx: np.ndarray
     ctrl_idx: np.ndarray
+    n_motors: int
+    push_ctrl: tuple[int, int]
     torso_body: int
     frozen: tuple[tuple[str, float], ...]
     armature: np.ndarray
     damping: np.ndarray
+    sensors: dict[str, slice]
+    digest: str
 
     @property
     def moving(self) -> np.ndarray:
@@ -58,47 +74,63 @@ class SimModel:
         return np.array([n not in names for n in c.MOTOR_NAMES])
 
     def id(self, kind: mujoco.mjtObj, name: str) -> int:
-        """Id of a named MuJoCo object; KeyError if absent."""
+        """Id of a named MuJoCo object; :class:`ModelDataError` if absent."""
         i = int(mujoco.mj_name2id(self.model, kind, name))
         if i < 0:
-            raise KeyError(name)
+            raise ModelDataError(f"the model has no {kind.name} named {name!r}")
         return i
 
-    def set_posture(self, data: mujoco.MjData, q: np.ndarray) -> None:
-        """Put the robot at NAOqi posture q [rad] with both soles flat on the floor.
+    def sensor(self, sensordata: np.ndarray, name: str) -> np.ndarray:
+        """The columns of one named sensor in sensor data (..., nsensordata)."""
+        return sensordata[..., self.sensors[name]]
 
-        The torso is placed so that the lower sole touches z = 0 with the feet flat; the
-        targets of the servos are set to q (LHipYawPitch drives both HipYawPitch joints).
-        Frozen joints keep their model angle.
+    def set_posture(
+        self, data: mujoco.MjData, q: np.ndarray, T_world_torso: np.ndarray | None = None
+    ) -> None:
+        """Put the robot at NAOqi posture q [rad], at rest, servo targets q.
+
+        With ``T_world_torso`` (4, 4) the torso is placed there (a planned pose, feet on the
+        plan's floor); otherwise the right sole lies flat on z = 0 with the feet's midpoint
+        under the origin. Frozen joints keep their model angle.
         """
         q = np.asarray(q, dtype=float).copy()
         for name, angle in self.frozen:
             q[c.JOINT_INDEX[name]] = angle
         mujoco.mj_resetData(self.model, data)
-        pose = fk.leg_fk(q[None], "right")
-        T_sole_torso = pose.T_sole_torso[0]
-        # Mid-point of the feet under the origin, right sole flat: world = right sole frame.
-        swing = pose.T_sole_swing[0, :3, 3]
-        offset = np.array([swing[0] / 2, swing[1] / 2, 0.0])
-        data.qpos[:3] = T_sole_torso[:3, 3] - offset
-        quat = np.empty(4)
-        mujoco.mju_mat2Quat(quat, T_sole_torso[:3, :3].ravel())
-        data.qpos[3:7] = quat
+        if T_world_torso is None:
+            pose = fk.leg_fk(q[None], "right")
+            T_sole_torso = pose.T_sole_torso[0]
+            swing = pose.T_sole_swing[0, :3, 3]
+            T_world_torso = T_sole_torso.copy()
+            T_world_torso[:2, 3] -= swing[:2] / 2
+        data.qpos[:3] = T_world_torso[:3, 3]
+        data.qpos[3:7] = matrix_to_quat(T_world_torso[:3, :3])
         data.qpos[self.qpos_idx[self.moving]] = q[self.moving]
-        data.ctrl[:] = q[self.ctrl_idx >= 0]
+        data.ctrl[: self.n_motors] = q[self.ctrl_idx >= 0]
         mujoco.mj_forward(self.model, data)
 
+    def state(self, data: mujoco.MjData) -> np.ndarray:
+        """The full physics state of ``data``."""
+        out = np.empty(mujoco.mj_stateSize(self.model, _STATE))
+        mujoco.mj_getState(self.model, data, out, _STATE)
+        return out
 
-@lru_cache(maxsize=16)
-def sim_model(
-    servo: ServoParams | None = None,
-    timestep: float = TIMESTEP,
-    frozen: tuple[tuple[str, float], ...] = (),
+
+def torso_pose(state: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Torso position (3,) [m] and rotation (3, 3) in a full physics state."""
+    return np.asarray(state[1:4]), quat_to_matrix(np.asarray(state[4:8]))
+
+
+@lru_cache(maxsize=32)
+def _compiled(
+    servo: ServoParams,
+    timestep: float,
+    frozen: tuple[tuple[str, float], ...],
+    floor_quat: tuple[float, float, float, float],
+    hfield: tuple[float, ...] | None,
 ) -> SimModel:
-    """Build (once per argument set) the simulation model, with ``frozen`` arm/head joints
-    welded at the given angles [rad]."""
-    servo = servo or ServoParams()
-    model = mujoco.MjModel.from_xml_string(build_mjcf(servo, timestep, dict(frozen)))
+    xml = build_mjcf(servo, timestep, dict(frozen), floor_quat, hfield)  # type: ignore[arg-type]
+    model = mujoco.MjModel.from_xml_string(xml)
 
     def index(kind: mujoco.mjtObj, name: str) -> int:
         return int(mujoco.mj_name2id(model, kind, name))
@@ -107,14 +139,55 @@ def sim_model(
     ctrl = np.array([index(mujoco.mjtObj.mjOBJ_ACTUATOR, n) for n in c.JOINT_NAMES])
     order = np.argsort(ctrl[ctrl >= 0])
     if not np.array_equal(order, np.arange(len(order))):
-        raise AssertionError("actuators must follow NAOqi joint order")
+        raise ModelDataError("actuators must follow NAOqi joint order")
+    sensors = {}
+    for i in range(model.nsensor):
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_SENSOR, i)
+        adr, dim = int(model.sensor_adr[i]), int(model.sensor_dim[i])
+        sensors[str(name)] = slice(adr, adr + dim)
+    n_motors = int((ctrl >= 0).sum())
     return SimModel(
         model=model,
         qpos_idx=np.array([model.jnt_qposadr[j] if j >= 0 else -1 for j in jid]),
         qvel_idx=np.array([model.jnt_dofadr[j] if j >= 0 else -1 for j in jid]),
         ctrl_idx=ctrl,
+        n_motors=n_motors,
+        push_ctrl=(
+            index(mujoco.mjtObj.mjOBJ_ACTUATOR, "push_x"),
+            index(mujoco.mjtObj.mjOBJ_ACTUATOR, "push_y"),
+        ),
         torso_body=index(mujoco.mjtObj.mjOBJ_BODY, "torso"),
         frozen=tuple(frozen),
         armature=np.array([servo.joint_armature(n) for n in c.JOINT_NAMES]),
         damping=np.array([servo.joint_damping(n) for n in c.JOINT_NAMES]),
+        sensors=sensors,
+        digest=hashlib.sha256(xml.encode()).hexdigest()[:16],
+    )
+
+
+def sim_model(
+    servo: ServoParams | None = None,
+    timestep: float = TIMESTEP,
+    frozen: tuple[tuple[str, float], ...] = (),
+    floor_quat: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0),
+    hfield: tuple[float, ...] | None = None,
+) -> SimModel:
+    """The simulation model (compiled once per argument set), with ``frozen`` arm/head joints
+    welded at the given angles [rad], the floor inclined by ``floor_quat`` (w, x, y, z) or a
+    height field (see :func:`naogait.model.mjcf.build_mjcf`). Each call returns its own copy
+    of the compiled ``MjModel``."""
+    base = _compiled(servo or ServoParams(), timestep, tuple(frozen), tuple(floor_quat), hfield)
+    return SimModel(
+        copy.copy(base.model),
+        base.qpos_idx,
+        base.qvel_idx,
+        base.ctrl_idx,
+        base.n_motors,
+        base.push_ctrl,
+        base.torso_body,
+        base.frozen,
+        base.armature,
+        base.damping,
+        base.sensors,
+        base.digest,
     )

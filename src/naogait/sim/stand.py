@@ -37,14 +37,33 @@ class StandResult:
     height_drift: float
     max_tilt: float
 
+    @property
+    def t_fall(self) -> float:
+        """When the torso first tilted past :data:`FALL_TILT` [s] (-1 if it did not)."""
+        over = self.torso_tilt > FALL_TILT
+        return float(self.t[np.argmax(over)]) if over.any() else -1.0
+
+    def summary(self) -> dict[str, object]:
+        """JSON-ready summary (SI units)."""
+        return {
+            "duration_s": float(self.t[-1]),
+            "torso_height_start_m": float(self.torso_height[0]),
+            "torso_height_end_m": float(self.torso_height[-1]),
+            "height_drift_m": self.height_drift,
+            "max_tilt_rad": self.max_tilt,
+            "fall_tilt_rad": FALL_TILT,
+            "fell": self.fell,
+            "fall_time_s": self.t_fall if self.fell else None,
+        }
+
 
 def stand(q: np.ndarray, duration: float = 5.0, sim: SimModel | None = None) -> StandResult:
     """Simulate the robot standing at NAOqi posture ``q`` [rad] for ``duration`` [s].
 
     The robot starts with both soles flat on the floor, at rest, and servo targets equal to q.
     """
-    if not (duration > 0.0 and np.isfinite(duration)):
-        raise ParameterError("duration", duration, "must be a finite number of seconds > 0")
+    if not (0.0 < duration <= 600.0):
+        raise ParameterError("duration", duration, "must be a number of seconds in (0, 600]")
     sim = sim or sim_model()
     data = mujoco.MjData(sim.model)
     sim.set_posture(data, q)

@@ -59,6 +59,7 @@ def step_indices(
     T_world_sole: dict[str, np.ndarray],
     schedule: Schedule,
     valid: np.ndarray | None = None,
+    R_world_floor: np.ndarray | None = None,
 ) -> StabilityReport:
     """delta_k*, delta_w* and margins from ZMP samples.
 
@@ -68,9 +69,10 @@ def step_indices(
         T_world_sole: per side, the world pose of the sole at each sample (N, 4, 4).
         schedule: the gait's steps (single support of step k: [t_lift_k, t_end_k)).
         valid: (N,) samples to use (e.g. before a fall); default all.
+        R_world_floor: the floor frame (ZMP in its plane); default the world (flat floor).
     """
     return indices_for_swings(
-        t, zmp, T_world_sole, schedule.swing, schedule.t_lift, schedule.t_end, valid
+        t, zmp, T_world_sole, schedule.swing, schedule.t_lift, schedule.t_end, valid, R_world_floor
     )
 
 
@@ -82,6 +84,7 @@ def indices_for_swings(
     t_lift: np.ndarray,
     t_end: np.ndarray,
     valid: np.ndarray | None = None,
+    R_world_floor: np.ndarray | None = None,
 ) -> StabilityReport:
     """:func:`step_indices` for steps given as swing sides and [lift-off, landing) times."""
     valid = np.ones(len(t), bool) if valid is None else np.asarray(valid, bool)
@@ -91,7 +94,7 @@ def indices_for_swings(
         m = (t >= t_lift[k]) & (t < t_end[k]) & valid
         if m.sum() < 2:
             continue
-        corners = sole_corners(T_world_sole[support][m], support)  # type: ignore[arg-type]
+        corners = sole_corners(T_world_sole[support][m], support, R_world_floor)  # type: ignore[arg-type]
         centroid = corners.mean(axis=1)
         d = np.linalg.norm(zmp[m] - centroid, axis=1)
         dk, mean, std = mean_plus_std(d)

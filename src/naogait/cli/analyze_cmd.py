@@ -1,0 +1,59 @@
+"""``naogait analyze RECORDING.csv``: FSR ZMP, delta_k*/delta_w* and currents of a recording."""
+
+from __future__ import annotations
+
+import argparse
+
+from naogait.cli.common import add_sim_args, sim_config, to_json
+from naogait.export.analyze import analyze
+from naogait.export.recordings import read_recording
+
+
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    a = sub.add_parser("analyze", help="analyse a real-robot recording (FSR ZMP, indices)")
+    a.add_argument("recording", help="CSV recorded by the exported script")
+    a.add_argument(
+        "--gait",
+        help="the gait that was played: its steps are used and its simulated walk is overlaid",
+    )
+    a.add_argument("--plot", metavar="PNG", help="write the figure")
+    a.add_argument("--json", action="store_true", help="print JSON")
+    add_sim_args(a)
+    a.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    rec = read_recording(args.recording)
+    played = None
+    if args.gait:
+        from naogait.pipeline import prepare
+
+        played = prepare(args.gait)
+    res = analyze(rec, schedule=played.trajectory.schedule if played else None)
+    info = {
+        "samples": len(res.t),
+        "steps": len(res.swings),
+        "delta_w_mm": {k: v * 1e3 for k, v in res.stability.delta_w.items()},
+        "delta_k_mm": [s.delta_k * 1e3 for s in res.stability.steps],
+        "charge_total_a_s": float(res.charge.sum()),
+        "charge_per_step_a_s": res.charge_per_step.sum(axis=1),
+    }
+    if args.plot:
+        from naogait.report.analysis_figures import analysis_figure
+        from naogait.report.figures import save
+
+        sim = None
+        if played is not None:
+            from naogait.sim.playback import simulate
+
+            sim = simulate(played.joints, sim_config(args))
+        save(analysis_figure(res, sim), args.plot)
+    if args.json:
+        print(to_json(info))
+    else:
+        dw = res.stability.delta_w
+        print(
+            f"{len(res.swings)} steps, delta_w* right {dw['right'] * 1e3:.1f} mm, left "
+            f"{dw['left'] * 1e3:.1f} mm, total charge {res.charge.sum():.1f} A s"
+        )
+    return 0
