@@ -1,8 +1,104 @@
 """naogait: walking gaits for the Nao V5 humanoid, after Fierro (2019).
 
-Subpackages mirror the pipeline: ``model`` (robot data, MDH kinematics, MJCF/URDF),
-``kinematics``, ``gait``, ``dynamics``, ``sim``, ``stability``, ``optimize``, ``export``,
-``report`` and ``cli``.
+The public API (``import naogait as ng``); SI units everywhere (m, kg, s, rad, N, N m):
+
+* gaits and plans: :func:`load` (a preset or a TOML file -> :class:`GaitSpec`),
+  :class:`GaitParams`, :class:`FootstepPlan`, :class:`Footstep`, :class:`Floor`,
+  :func:`plan_from_params`, :func:`generate` (-> :class:`GaitTrajectory`);
+* the front end every verb uses: :func:`prepare` (load, sample, feasibility check, coupled IK
+  -> :class:`Prepared`), :func:`run` / :func:`run_many` (simulated, with model dynamics and
+  stability -> :class:`GaitRun`);
+* the layers one by one: :func:`gait_joints` (coupled 11-DOF IK -> :class:`JointTrajectory`),
+  :func:`gait_dynamics` (Newton-Euler, ZMP), :func:`simulate` / :func:`simulate_batch`
+  (MuJoCo -> :class:`SimResult`, settings :class:`SimConfig`), :func:`model_stability` /
+  :func:`sim_stability` (delta_k*, delta_w*), :func:`thesis_optimisation` and :func:`search`
+  (optimisation), :func:`export_naoqi` with :func:`check_export` (the real robot),
+  :func:`compare` (the main job);
+* errors: :class:`NaogaitError` and its subclasses in :mod:`naogait.errors`.
+
+Subpackages mirror the pipeline: ``model`` (robot data, MDH kinematics, MJCF/URDF), ``gait``,
+``kinematics``, ``dynamics``, ``sim``, ``stability``, ``optimize``, ``export``, ``report`` and
+``cli`` (docs/architecture.md).
 """
 
-__version__ = "0.1.0"
+from naogait.dynamics.gait_dynamics import GaitDynamics, gait_dynamics
+from naogait.errors import (
+    GaitFileError,
+    InfeasibleGaitError,
+    JointLimitError,
+    NaogaitError,
+    ParameterError,
+    PlanError,
+    RecordingError,
+    UnsafeTrajectoryError,
+)
+from naogait.export.naoqi import ScriptParams
+from naogait.export.naoqi import export as export_naoqi
+from naogait.export.recordings import Recording, read_recording
+from naogait.export.safety import assess as check_export
+from naogait.gait.floor import Floor
+from naogait.gait.io import GaitSpec
+from naogait.gait.params import GaitParams, Staged
+from naogait.gait.plan import Footstep, FootstepPlan, plan_from_params
+from naogait.gait.presets import PRESETS, load
+from naogait.gait.trajectory import GaitTrajectory, generate
+from naogait.kinematics.joints import JointTrajectory, gait_joints
+from naogait.optimize.search import search
+from naogait.optimize.thesis_method import thesis_optimisation
+from naogait.pipeline import GaitRun, Prepared, prepare, run, run_many
+from naogait.report.main_job import compare, write_comparison
+from naogait.sim.config import SimConfig, load_sim_config
+from naogait.sim.playback import simulate, simulate_batch
+from naogait.sim.result import SimResult
+from naogait.stability.evaluate import model_stability, sim_stability
+from naogait.stability.indices import StabilityReport
+from naogait.version import __version__
+
+__all__ = [
+    "PRESETS",
+    "Floor",
+    "Footstep",
+    "FootstepPlan",
+    "GaitDynamics",
+    "GaitFileError",
+    "GaitParams",
+    "GaitRun",
+    "GaitSpec",
+    "GaitTrajectory",
+    "InfeasibleGaitError",
+    "JointLimitError",
+    "JointTrajectory",
+    "NaogaitError",
+    "ParameterError",
+    "PlanError",
+    "Prepared",
+    "Recording",
+    "RecordingError",
+    "ScriptParams",
+    "SimConfig",
+    "SimResult",
+    "StabilityReport",
+    "Staged",
+    "UnsafeTrajectoryError",
+    "__version__",
+    "check_export",
+    "compare",
+    "export_naoqi",
+    "gait_dynamics",
+    "gait_joints",
+    "generate",
+    "load",
+    "load_sim_config",
+    "model_stability",
+    "plan_from_params",
+    "prepare",
+    "read_recording",
+    "run",
+    "run_many",
+    "search",
+    "sim_stability",
+    "simulate",
+    "simulate_batch",
+    "thesis_optimisation",
+    "write_comparison",
+]

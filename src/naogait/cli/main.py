@@ -11,7 +11,6 @@ from __future__ import annotations
 import sys
 from collections.abc import Sequence
 
-from naogait import __version__
 from naogait.cli import (
     analyze_cmd,
     compare_cmd,
@@ -30,6 +29,7 @@ from naogait.cli import (
 )
 from naogait.cli.common import Interrupted, Parser, fail
 from naogait.errors import NaogaitError
+from naogait.version import __version__
 
 #: The verb modules, in the order ``naogait --help`` lists them.
 VERBS = (

@@ -156,35 +156,34 @@ def read_recording(path: str | Path) -> Recording:
     q = np.zeros((n, c.N_JOINTS))
     joints = []
     current: dict[str, np.ndarray] = {}
+
+    def column(keys: tuple[str, ...], lo: float, hi: float, what: str) -> np.ndarray | None:
+        """The first of ``keys`` present, checked to lie in [lo, hi] (None if absent)."""
+        for key in keys:
+            if key in col:
+                x = data[:, col[key]]
+                bad = (x < lo) | (x > hi)
+                if bad.any():
+                    k = int(np.argmax(bad))
+                    raise RecordingError(
+                        where,
+                        f"column {key!r} is not {what}: {x[k]:.6g} at t = {t[k] - t[0]:.3f} s "
+                        f"is outside [{lo:.3g}, {hi:.3g}]",
+                    )
+                return x
+        return None
+
     for j, name in enumerate(c.JOINT_NAMES):
-        for key in (name, c.POSITION_KEYS[name]):
-            if key in col:
-                q[:, j] = data[:, col[key]]
-                joints.append(name)
-                lo, hi = c.LOWER[j] - ANGLE_SLACK, c.UPPER[j] + ANGLE_SLACK
-                bad = (q[:, j] < lo) | (q[:, j] > hi)
-                if bad.any():
-                    k = int(np.argmax(bad))
-                    raise RecordingError(
-                        where,
-                        f"column {key!r} is not {name}'s angle in rad: {q[k, j]:.6g} at "
-                        f"t = {t[k] - t[0]:.3f} s is outside [{lo:.3g}, {hi:.3g}]",
-                    )
-                break
-        for key in (f"{name}/ElectricCurrent", c.CURRENT_KEYS[name]):
-            if key in col:
-                i_ = data[:, col[key]]
-                lo, hi = CURRENT_RANGE
-                bad = (i_ < lo) | (i_ > hi)
-                if bad.any():
-                    k = int(np.argmax(bad))
-                    raise RecordingError(
-                        where,
-                        f"column {key!r} is not a current in A: {i_[k]:.6g} at "
-                        f"t = {t[k] - t[0]:.3f} s is outside [{lo}, {hi}]",
-                    )
-                current[name] = i_
-                break
+        lo, hi = c.LOWER[j] - ANGLE_SLACK, c.UPPER[j] + ANGLE_SLACK
+        angle = column((name, c.POSITION_KEYS[name]), lo, hi, f"{name}'s angle in rad")
+        if angle is not None:
+            q[:, j] = angle
+            joints.append(name)
+        amps = column(
+            (f"{name}/ElectricCurrent", c.CURRENT_KEYS[name]), *CURRENT_RANGE, "a current in A"
+        )
+        if amps is not None:
+            current[name] = amps
     fsr = None
     if any(k in col for k in c.FSR_KEYS):
         missing = [k for k in c.FSR_KEYS if k not in col]

@@ -28,6 +28,7 @@ from naogait.gait import units as u
 from naogait.gait.floor import Floor
 from naogait.gait.params import STAGED_FIELDS, GaitParams, Staged
 from naogait.gait.plan import Footstep, FootstepPlan, plan_from_params
+from naogait.gait.registry import PRESETS, preset_path
 
 META_KEYS = ("name", "description", "source", "units", "base")
 TABLE_KEYS = ("floor", "steps")
@@ -184,8 +185,6 @@ def spec_from_dict(
     if "base" in data:
         if depth >= _MAX_BASE_DEPTH:
             raise GaitFileError(where, "base files nest too deep (a cycle?)")
-        from naogait.gait.presets import PRESETS, preset_path
-
         ref = data["base"]
         if not isinstance(ref, str):
             raise ParameterError("base", ref, "must be a preset name or a gait file path")

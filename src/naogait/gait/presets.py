@@ -1,23 +1,15 @@
-"""The packaged gaits: the thesis's five gaits and naogait's own, as TOML presets
-(``naogait gait PRESET``), and :func:`load` for a preset name or a gait/plan file."""
+"""Load a gait by name or path: a packaged preset (:mod:`naogait.gait.registry`) or a TOML gait
+or plan file (:mod:`naogait.gait.io`)."""
 
 from __future__ import annotations
 
-from importlib import resources
 from pathlib import Path
 
 from naogait.errors import ParameterError
 from naogait.gait.io import GaitSpec, load_spec
+from naogait.gait.registry import PRESETS, preset_path
 
-#: The presets (the thesis's chapter 5-7 gaits first).
-PRESETS = ("elementary", "oscillating", "aldebaran", "double-support", "optimized")
-
-
-def preset_path(name: str) -> Path:
-    """Path of a packaged preset file."""
-    if name not in PRESETS:
-        raise ParameterError("gait", name, f"unknown preset; valid presets: {', '.join(PRESETS)}")
-    return Path(str(resources.files("naogait.gait").joinpath(f"presets/{name}.toml")))
+__all__ = ["PRESETS", "load", "preset_path"]
 
 
 def load(spec: str | Path) -> GaitSpec:

@@ -19,12 +19,12 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import differential_evolution
 
-from naogait import __version__
 from naogait.errors import ParameterError
 from naogait.gait.params import GaitParams
 from naogait.optimize.objective import Evaluation, check_names, evaluate, with_variable
 from naogait.sim.config import SimConfig
 from naogait.sim.model import sim_model
+from naogait.version import __version__
 
 #: Default bounds of the chapter-7 variables [mm or deg]; other parameters need --bounds.
 DEFAULT_BOUNDS = {

@@ -1,0 +1,3 @@
+"""naogait's version (one place; the package and its caches read it here)."""
+
+__version__ = "0.2.0"

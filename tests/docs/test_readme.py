@@ -1,0 +1,32 @@
+"""The README is true: its Python examples run as written, and its table of verbs is the
+CLI's own list of verbs."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from naogait.cli.main import build_parser
+
+README = Path(__file__).resolve().parents[2] / "README.md"
+BLOCKS = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
+
+
+@pytest.mark.parametrize("k", range(len(BLOCKS)))
+def test_python_example_runs(k: int, capsys: pytest.CaptureFixture[str]) -> None:
+    exec(compile(BLOCKS[k], f"README.md block {k + 1}", "exec"), {})  # noqa: S102
+    assert capsys.readouterr().out  # every example prints what it computed
+
+
+def test_there_are_examples() -> None:
+    assert len(BLOCKS) >= 2
+
+
+def test_verb_table_is_the_parsers() -> None:
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    verbs = set(sub.choices)  # type: ignore[union-attr]
+    table = set(re.findall(r"^\| `naogait (\w+)", README.read_text(), flags=re.M))
+    assert table == verbs
