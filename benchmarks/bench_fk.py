@@ -26,11 +26,11 @@ def main(n: int = 10_000) -> None:
     t_mdh = time.perf_counter() - t0
 
     sim = sim_model()
-    data = mujoco.MjData(sim.model)
+    data = mujoco.MjData(sim.mj)
     t0 = time.perf_counter()
     for k in range(n):
         data.qpos[sim.qpos_idx] = q[k]
-        mujoco.mj_kinematics(sim.model, data)
+        mujoco.mj_kinematics(sim.mj, data)
     t_mj = time.perf_counter() - t0
     print(f"samples: {n}")
     print(f"naogait MDH leg FK (vectorised): {1e6 * t_mdh / n:8.3f} us/sample")

@@ -10,14 +10,14 @@ from __future__ import annotations
 import time
 
 from naogait.gait.presets import load
-from naogait.optimize.objective import evaluate
+from naogait.optimize.objective import score
 from naogait.optimize.search import gait_at
 from naogait.optimize.thesis_method import thesis_optimisation
 
 
 def main() -> None:
     base = load("double-support").params
-    evaluate([base], threads=1)  # warm-up (kernel cache, model build)
+    score([base], threads=1)  # warm-up (kernel cache, model build)
     t0 = time.perf_counter()
     res = thesis_optimisation(base, threads=2)
     dt = time.perf_counter() - t0
@@ -29,7 +29,7 @@ def main() -> None:
     gaits = [gait_at(base, ("dy_p", "dz_f"), (35 + k, 20 + k / 2)) for k in range(8)]
     for threads in (1, 2):
         t0 = time.perf_counter()
-        evaluate(gaits, threads=threads)
+        score(gaits, threads=threads)
         dt = time.perf_counter() - t0
         print(
             f"general optimiser evaluations on {threads} thread(s): {len(gaits) / dt:.2f} "

@@ -24,7 +24,9 @@ from naogait.gait.presets import load
 from naogait.gait.trajectory import generate
 from naogait.kinematics.joints import gait_joints
 from naogait.sim.config import SimConfig
-from naogait.sim.playback import _controls, initial_state, playback_model, simulate, simulate_batch
+from naogait.sim.controls import controls as sim_controls
+from naogait.sim.controls import initial_state, playback_model
+from naogait.sim.playback import simulate, simulate_batch
 
 REPEATS = 5
 
@@ -47,15 +49,14 @@ def main() -> None:
     p = load("aldebaran").params.replace(ns=19)  # 10.5 s of walking
     jt = gait_joints(generate(p))
     cfg = SimConfig()
-    n_settle = round(cfg.settle / cfg.timestep)
     sims = {
         "played": playback_model(jt, cfg),
         "full": playback_model(jt, SimConfig(freeze_still_joints=False)),
     }
     raw = {}
     for name, sim in sims.items():
-        controls, _ = _controls(jt, sim, cfg, n_settle)
-        raw[name] = len(controls) / raw_loop(sim.model, initial_state(jt, sim), controls)
+        controls = sim_controls(jt, sim, cfg).ctrl
+        raw[name] = len(controls) / raw_loop(sim.mj, initial_state(jt, sim), controls)
     n_steps = len(controls)
 
     simulate(jt, cfg)  # warm-up (model build, compiled kernels)
@@ -65,11 +66,11 @@ def main() -> None:
         simulate(jt, cfg)
         best = min(best, time.perf_counter() - t0)
     ours = n_steps / best
-    played = sims["played"].model
+    played = sims["played"].mj
     print(
         f"walk: {jt.t[-1]:.1f} s + {cfg.settle} s settling = {n_steps} physics steps of "
         f"{cfg.timestep * 1e3:.0f} ms; played on nv = {played.nv} (arms and head welded), "
-        f"full model nv = {sims['full'].model.nv}"
+        f"full model nv = {sims['full'].mj.nv}"
     )
     print(f"raw mj_step loop, played model: {raw['played']:9.0f} steps/s")
     print(

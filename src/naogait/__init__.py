@@ -21,38 +21,94 @@ Subpackages mirror the pipeline: ``model`` (robot data, MDH kinematics, MJCF/URD
 ``cli`` (docs/architecture.md).
 """
 
-from naogait.dynamics.gait_dynamics import GaitDynamics, gait_dynamics
-from naogait.errors import (
-    GaitFileError,
-    InfeasibleGaitError,
-    JointLimitError,
-    NaogaitError,
-    ParameterError,
-    PlanError,
-    RecordingError,
-    UnsafeTrajectoryError,
-)
-from naogait.export.naoqi import ScriptParams
-from naogait.export.naoqi import export as export_naoqi
-from naogait.export.recordings import Recording, read_recording
-from naogait.export.safety import assess as check_export
-from naogait.gait.floor import Floor
-from naogait.gait.io import GaitSpec
-from naogait.gait.params import GaitParams, Staged
-from naogait.gait.plan import Footstep, FootstepPlan, plan_from_params
-from naogait.gait.presets import PRESETS, load
-from naogait.gait.trajectory import GaitTrajectory, generate
-from naogait.kinematics.joints import JointTrajectory, gait_joints
-from naogait.optimize.search import search
-from naogait.optimize.thesis_method import thesis_optimisation
-from naogait.pipeline import GaitRun, Prepared, prepare, run, run_many
-from naogait.report.main_job import compare, write_comparison
-from naogait.sim.config import SimConfig, load_sim_config
-from naogait.sim.playback import simulate, simulate_batch
-from naogait.sim.result import SimResult
-from naogait.stability.evaluate import model_stability, sim_stability
-from naogait.stability.indices import StabilityReport
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
 from naogait.version import __version__
+
+if TYPE_CHECKING:
+    from naogait.dynamics.gait_dynamics import GaitDynamics, gait_dynamics
+    from naogait.errors import (
+        GaitFileError,
+        InfeasibleGaitError,
+        JointLimitError,
+        NaogaitError,
+        ParameterError,
+        PlanError,
+        RecordingError,
+        UnsafeTrajectoryError,
+    )
+    from naogait.export.naoqi import ScriptParams
+    from naogait.export.naoqi import export as export_naoqi
+    from naogait.export.recordings import Recording, read_recording
+    from naogait.export.safety import assess as check_export
+    from naogait.gait.floor import Floor
+    from naogait.gait.io import GaitSpec
+    from naogait.gait.params import GaitParams, Staged
+    from naogait.gait.plan import Footstep, FootstepPlan, plan_from_params
+    from naogait.gait.presets import PRESETS, load
+    from naogait.gait.trajectory import GaitTrajectory, generate
+    from naogait.kinematics.joints import JointTrajectory, gait_joints
+    from naogait.optimize.search import search
+    from naogait.optimize.thesis_method import thesis_optimisation
+    from naogait.pipeline import GaitRun, Prepared, prepare, run, run_many
+    from naogait.report.main_job import compare, write_comparison
+    from naogait.sim.config import SimConfig, load_sim_config
+    from naogait.sim.playback import simulate, simulate_batch
+    from naogait.sim.result import SimResult
+    from naogait.stability.indices import StabilityReport
+    from naogait.stability.sources import model_stability, sim_stability
+
+#: Public name -> (module, attribute). Imported on first use, so that ``import naogait`` (and
+#: the console script's guard around it) does not load MuJoCo until it is needed.
+_API = {
+    "Floor": ("naogait.gait.floor", "Floor"),
+    "Footstep": ("naogait.gait.plan", "Footstep"),
+    "FootstepPlan": ("naogait.gait.plan", "FootstepPlan"),
+    "GaitDynamics": ("naogait.dynamics.gait_dynamics", "GaitDynamics"),
+    "GaitFileError": ("naogait.errors", "GaitFileError"),
+    "GaitParams": ("naogait.gait.params", "GaitParams"),
+    "GaitRun": ("naogait.pipeline", "GaitRun"),
+    "GaitSpec": ("naogait.gait.io", "GaitSpec"),
+    "GaitTrajectory": ("naogait.gait.trajectory", "GaitTrajectory"),
+    "InfeasibleGaitError": ("naogait.errors", "InfeasibleGaitError"),
+    "JointLimitError": ("naogait.errors", "JointLimitError"),
+    "JointTrajectory": ("naogait.kinematics.joints", "JointTrajectory"),
+    "NaogaitError": ("naogait.errors", "NaogaitError"),
+    "PRESETS": ("naogait.gait.presets", "PRESETS"),
+    "ParameterError": ("naogait.errors", "ParameterError"),
+    "PlanError": ("naogait.errors", "PlanError"),
+    "Prepared": ("naogait.pipeline", "Prepared"),
+    "Recording": ("naogait.export.recordings", "Recording"),
+    "RecordingError": ("naogait.errors", "RecordingError"),
+    "ScriptParams": ("naogait.export.naoqi", "ScriptParams"),
+    "SimConfig": ("naogait.sim.config", "SimConfig"),
+    "SimResult": ("naogait.sim.result", "SimResult"),
+    "StabilityReport": ("naogait.stability.indices", "StabilityReport"),
+    "Staged": ("naogait.gait.params", "Staged"),
+    "UnsafeTrajectoryError": ("naogait.errors", "UnsafeTrajectoryError"),
+    "check_export": ("naogait.export.safety", "assess"),
+    "compare": ("naogait.report.main_job", "compare"),
+    "export_naoqi": ("naogait.export.naoqi", "export"),
+    "gait_dynamics": ("naogait.dynamics.gait_dynamics", "gait_dynamics"),
+    "gait_joints": ("naogait.kinematics.joints", "gait_joints"),
+    "generate": ("naogait.gait.trajectory", "generate"),
+    "load": ("naogait.gait.presets", "load"),
+    "load_sim_config": ("naogait.sim.config", "load_sim_config"),
+    "model_stability": ("naogait.stability.sources", "model_stability"),
+    "plan_from_params": ("naogait.gait.plan", "plan_from_params"),
+    "prepare": ("naogait.pipeline", "prepare"),
+    "read_recording": ("naogait.export.recordings", "read_recording"),
+    "run": ("naogait.pipeline", "run"),
+    "run_many": ("naogait.pipeline", "run_many"),
+    "search": ("naogait.optimize.search", "search"),
+    "sim_stability": ("naogait.stability.sources", "sim_stability"),
+    "simulate": ("naogait.sim.playback", "simulate"),
+    "simulate_batch": ("naogait.sim.playback", "simulate_batch"),
+    "thesis_optimisation": ("naogait.optimize.thesis_method", "thesis_optimisation"),
+    "write_comparison": ("naogait.report.main_job", "write_comparison"),
+}
 
 __all__ = [
     "PRESETS",
@@ -102,3 +158,18 @@ __all__ = [
     "thesis_optimisation",
     "write_comparison",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    if name in _API:
+        import importlib
+
+        module, attr = _API[name]
+        value = getattr(importlib.import_module(module), attr)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'naogait' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(__all__)

@@ -28,8 +28,8 @@ from naogait.kinematics.joints import JointTrajectory, gait_joints
 from naogait.sim.config import SimConfig
 from naogait.sim.playback import simulate_batch
 from naogait.sim.result import SimResult
-from naogait.stability.evaluate import model_stability, sim_stability
 from naogait.stability.indices import StabilityReport
+from naogait.stability.sources import model_stability, sim_stability
 
 GaitLike = str | Path | GaitSpec | GaitParams | FootstepPlan
 

@@ -54,7 +54,7 @@ def test_summary_of_a_walk_that_falls_at_once_has_no_nan() -> None:
     from naogait.files import to_json
     from naogait.pipeline import run
     from naogait.sim.summary import sim_summary
-    from naogait.stability.evaluate import zmp_rms_from_model
+    from naogait.stability.sources import zmp_rms_from_model
 
     g = run("elementary")
     at_once = dataclasses.replace(g.sim, fell=True, t_fall=float(g.sim.t[0]))

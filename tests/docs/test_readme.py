@@ -16,7 +16,7 @@ BLOCKS = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
 
 @pytest.mark.parametrize("k", range(len(BLOCKS)))
 def test_python_example_runs(k: int, capsys: pytest.CaptureFixture[str]) -> None:
-    exec(compile(BLOCKS[k], f"README.md block {k + 1}", "exec"), {})  # noqa: S102
+    exec(compile(BLOCKS[k], f"README.md block {k + 1}", "exec"), {})
     assert capsys.readouterr().out  # every example prints what it computed
 
 

@@ -13,7 +13,7 @@ from naogait.gait.presets import load
 from naogait.gait.trajectory import generate
 from naogait.kinematics.joints import gait_joints
 from naogait.sim.playback import simulate
-from naogait.stability.evaluate import sim_stability
+from naogait.stability.sources import sim_stability
 from tests.export.recording import write_recording
 
 

@@ -22,6 +22,8 @@ def gait_params(draw: st.DrawFn, foot_angles: bool = True) -> GaitParams:
     T1 = T2 * draw(st.floats(0.5, 4.0 / 3.0))
     T3 = T2 * draw(st.floats(0.5, 4.0 / 3.0))
     ns = draw(st.integers(2, 7))
+    if ns == 2:  # no cruise step: T1 and T3 within 4/3 of their mean (docs/gait.md)
+        T3 = min(max(T3, T1 / 2.0 + 1e-9), 2.0 * T1 - 1e-9)
     shortest = min(T1, T3) if ns == 2 else min(T1, T2, T3)
     Td = draw(st.floats(0.0, shortest - 0.06))
     ang = 3.0 * _DEG if foot_angles else 0.0

@@ -127,9 +127,9 @@ def test_the_mujoco_model_counts_the_shift_once(sim: SimModel) -> None:
     for b in BODIES.values():
         i = sim.id(mujoco.mjtObj.mjOBJ_BODY, b.body)
         R = np.empty(9)
-        mujoco.mju_quat2Mat(R, sim.model.body_iquat[i])
+        mujoco.mju_quat2Mat(R, sim.mj.body_iquat[i])
         R = R.reshape(3, 3)
-        about_com = R @ np.diag(sim.model.body_inertia[i]) @ R.T
-        assert sim.model.body_ipos[i] == pytest.approx(b.com, abs=1e-12)
-        joint = about_com + parallel_axis(b.mass, sim.model.body_ipos[i])
+        about_com = R @ np.diag(sim.mj.body_inertia[i]) @ R.T
+        assert sim.mj.body_ipos[i] == pytest.approx(b.com, abs=1e-12)
+        joint = about_com + parallel_axis(b.mass, sim.mj.body_ipos[i])
         assert joint == pytest.approx(b.inertia_joint, abs=1e-12)

@@ -26,15 +26,15 @@ N_POSTURES = 250
 
 def _mujoco_frames(sim: SimModel, q: np.ndarray) -> list[dict[str, np.ndarray]]:
     """World poses of every body and sole site at each posture, with a random torso pose."""
-    data = mujoco.MjData(sim.model)
+    data = mujoco.MjData(sim.mj)
     rng = np.random.default_rng(7)
-    names = [sim.model.body(i).name for i in range(1, sim.model.nbody)]
+    names = [sim.mj.body(i).name for i in range(1, sim.mj.nbody)]
     out = []
     for qk in q:
         quat = rng.normal(size=4)
         data.qpos[:3], data.qpos[3:7] = rng.normal(size=3), quat / np.linalg.norm(quat)
         data.qpos[sim.qpos_idx] = qk
-        mujoco.mj_kinematics(sim.model, data)
+        mujoco.mj_kinematics(sim.mj, data)
         frames = {n: mujoco_pose(sim, data, "body", n) for n in names}
         frames |= {s: mujoco_pose(sim, data, "site", s) for s in ("l_sole", "r_sole")}
         out.append(frames)

@@ -33,10 +33,10 @@ def test_same_joints(pin_model: pin.Model) -> None:
 
 def test_same_placements_axes_mass_and_com(pin_model: pin.Model, sim: SimModel) -> None:
     pdata = pin_model.createData()
-    data = mujoco.MjData(sim.model)
+    data = mujoco.MjData(sim.mj)
     rng = np.random.default_rng(11)
     assert pin.computeTotalMass(pin_model) == pytest.approx(
-        sim.model.body_subtreemass[sim.torso_body], abs=1e-12
+        sim.mj.body_subtreemass[sim.torso_body], abs=1e-12
     )
     for q in random_postures(100, seed=5):
         quat = rng.normal(size=4)
@@ -48,8 +48,8 @@ def test_same_placements_axes_mass_and_com(pin_model: pin.Model, sim: SimModel) 
         qp[:3], qp[3:7] = pos, [quat[1], quat[2], quat[3], quat[0]]
         for j, name in enumerate(c.JOINT_NAMES):
             qp[pin_model.joints[pin_model.getJointId(name)].idx_q] = q[j]
-        mujoco.mj_kinematics(sim.model, data)
-        mujoco.mj_comPos(sim.model, data)
+        mujoco.mj_kinematics(sim.mj, data)
+        mujoco.mj_comPos(sim.mj, data)
         pin.forwardKinematics(pin_model, pdata, qp)
         com = pin.centerOfMass(pin_model, pdata, qp)
         assert com == pytest.approx(data.subtree_com[sim.torso_body], abs=1e-12)
@@ -72,15 +72,15 @@ def test_same_inertias_and_joint_space_mass_matrix(pin_model: pin.Model, sim: Si
         child = next(b for b in tree.BODIES if b.joint == name)
         assert body.inertia == pytest.approx(BODIES[child.name].inertia, abs=1e-12)
         assert body.lever == pytest.approx(BODIES[child.name].com, abs=1e-12)
-    data = mujoco.MjData(sim.model)
+    data = mujoco.MjData(sim.mj)
     pdata = pin_model.createData()
-    M = np.zeros((sim.model.nv, sim.model.nv))
+    M = np.zeros((sim.mj.nv, sim.mj.nv))
     for q in random_postures(20, seed=8):
         data.qpos[:] = 0.0
         data.qpos[3] = 1.0
         data.qpos[sim.qpos_idx] = q
-        mujoco.mj_forward(sim.model, data)
-        mujoco.mj_fullM(sim.model, data, M)
+        mujoco.mj_forward(sim.mj, data)
+        mujoco.mj_fullM(sim.mj, data, M)
         qp = pin.neutral(pin_model)
         for j, n in enumerate(c.JOINT_NAMES):
             qp[pin_model.joints[pin_model.getJointId(n)].idx_q] = q[j]
@@ -88,5 +88,5 @@ def test_same_inertias_and_joint_space_mass_matrix(pin_model: pin.Model, sim: Si
         Mp = np.triu(Mp) + np.triu(Mp, 1).T
         vm = sim.qvel_idx
         vp = np.array([pin_model.joints[pin_model.getJointId(n)].idx_v for n in c.JOINT_NAMES])
-        Mj = M[np.ix_(vm, vm)] - np.diag(sim.model.dof_armature[vm])
+        Mj = M[np.ix_(vm, vm)] - np.diag(sim.mj.dof_armature[vm])
         assert Mj == pytest.approx(Mp[np.ix_(vp, vp)], abs=1e-12)

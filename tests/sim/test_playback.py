@@ -142,7 +142,7 @@ def test_slowed_gaits_follow_the_model_over_a_grid() -> None:
     import itertools
 
     from naogait.dynamics.gait_dynamics import gait_dynamics
-    from naogait.stability.evaluate import zmp_rms_from_model
+    from naogait.stability.sources import zmp_rms_from_model
 
     base = load("double-support").params
     jobs = []

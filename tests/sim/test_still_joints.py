@@ -17,7 +17,7 @@ from naogait.sim.config import SimConfig
 from naogait.sim.controls import still_joints
 from naogait.sim.model import sim_model
 from naogait.sim.playback import simulate_batch
-from naogait.stability.evaluate import sim_stability
+from naogait.stability.sources import sim_stability
 
 
 def test_welded_joints_keep_every_body_where_the_joint_would() -> None:
@@ -27,11 +27,11 @@ def test_welded_joints_keep_every_body_where_the_joint_would() -> None:
     legs = set(c.LEG_JOINTS["left"]) | set(c.LEG_JOINTS["right"])
     frozen = tuple((n, float(q[j])) for j, n in enumerate(c.JOINT_NAMES) if n not in legs)
     full, welded = sim_model(), sim_model(frozen=frozen)
-    assert welded.model.nv == full.model.nv - len(frozen) == 18
-    assert welded.model.nu == full.model.nu - len(frozen)
+    assert welded.mj.nv == full.mj.nv - len(frozen) == 18
+    assert welded.mj.nu == full.mj.nu - len(frozen)
     poses = []
     for sim in (full, welded):
-        data = mujoco.MjData(sim.model)
+        data = mujoco.MjData(sim.mj)
         sim.set_posture(data, q)
         poses.append((data.xpos.copy(), data.xmat.copy()))
     assert np.abs(poses[0][0] - poses[1][0]).max() < 1e-12

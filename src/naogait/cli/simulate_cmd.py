@@ -18,7 +18,7 @@ from naogait.files import write_atomic, write_atomic_bytes
 from naogait.gait.trajectory import DEFAULT_RATE
 from naogait.pipeline import prepare, run
 from naogait.sim.summary import series_npz, sim_summary
-from naogait.stability.evaluate import zmp_rms_from_model
+from naogait.stability.sources import zmp_rms_from_model
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:

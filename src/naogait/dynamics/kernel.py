@@ -5,7 +5,7 @@ The vectorised NumPy recursion costs about 10 us per sample, dominated by NumPy'
 overhead on small arrays; this kernel runs the fixed tree in compiled, allocation-free code.
 It is compiled on first use and cached on disk (``cache=True``), so later processes load it in
 a fraction of a second. Inputs use the flat per-body tree of
-:attr:`naogait.dynamics.tree.RootedTree.flat`.
+:attr:`naogait.dynamics.rooted_tree.RootedTree.flat`.
 """
 
 from __future__ import annotations

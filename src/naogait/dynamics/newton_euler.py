@@ -21,7 +21,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from naogait.dynamics.tree import RootedTree, rooted_tree
+from naogait.dynamics.rooted_tree import RootedTree, rooted_tree
 from naogait.errors import ParameterError
 from naogait.model import constants as c
 from naogait.model import fk

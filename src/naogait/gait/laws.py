@@ -58,6 +58,8 @@ def planar_rotated(
 ) -> tuple[np.ndarray, ...]:
     """R(psi) o (2-D) and its first two time derivatives, for psi and o given with theirs."""
     p0, p1, p2 = psi
+    if not (p0.any() or p1.any() or p2.any()):  # a straight walk: R = I
+        return o
     cs, sn = np.cos(p0), np.sin(p0)
 
     def R(x: np.ndarray) -> np.ndarray:  # R(psi) x
@@ -137,7 +139,8 @@ def foot_track(
     )
     xyz = [np.c_[pose[:, :2] + lateral[0], zero], np.c_[dpose[:, :2] + lateral[1], zero]]
     xyz.append(np.c_[ddpose[:, :2] + lateral[2], zero])
-    world = [x @ Rf.T for x in xyz]
+    flat = bool(np.array_equal(Rf, np.eye(3)))
+    world = xyz if flat else [x @ Rf.T for x in xyz]
     world[0] = world[0] + n_up * c.FOOT_HEIGHT  # the ankle above the sole, along the normal
     for w, f in zip(world, (f0, f1, f2), strict=True):
         w += n_up * f[:, 1:2]  # the lift, along the floor normal

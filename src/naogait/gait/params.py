@@ -171,12 +171,16 @@ class GaitParams:
                 f"leaves less than {MIN_SINGLE_SUPPORT} s of single support in the shortest "
                 f"step ({shortest:.6g} s)",
             )
+        # the speed at the support exchanges is that of the cruise steps (S / T2); a two-step
+        # walk has no cruise: its exchange speed is S / ((T1 + T3) / 2) (docs/gait.md)
+        t2 = self.T2 if self.ns > 2 else 0.5 * (self.T1 + self.T3)
         for name in ("T1", "T3"):
-            if getattr(self, name) > MAX_START_RATIO * self.T2:
+            if getattr(self, name) > MAX_START_RATIO * t2:
+                what = "T2" if self.ns > 2 else "(T1 + T3)/2 (a two-step walk)"
                 _bad(
                     name,
                     getattr(self, name),
-                    f"must be <= 4/3 T2 = {MAX_START_RATIO * self.T2:.6g} s, or the pelvis "
+                    f"must be <= 4/3 {what} = {MAX_START_RATIO * t2:.6g} s, or the pelvis "
                     "would move backwards during the start/stop stage",
                 )
         if self.dx_p < 0.0:

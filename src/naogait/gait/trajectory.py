@@ -147,7 +147,9 @@ def evaluate(plan: FootstepPlan | GaitParams, t: np.ndarray) -> GaitTrajectory:
     )
     b0, b1, b2 = laws.step_bumps(t, s.t_start, s.t_end, amp)
     horizontal = [mk + ok for mk, ok in zip(m, o, strict=True)]
-    pos = [np.c_[hk, zero] @ Rf.T for hk in horizontal]  # on the floor plane, in the world
+    pos = [np.c_[hk, zero] for hk in horizontal]  # on the floor plane
+    if not floor.flat:
+        pos = [pk @ Rf.T for pk in pos]  # in the world
     pos[0][:, 2] += p.z_pini + b0[:, 0]
     pos[1][:, 2] += b1[:, 0]
     pos[2][:, 2] += b2[:, 0]

@@ -17,7 +17,7 @@ from naogait.gait.params import GaitParams, Staged, with_cruise
 from naogait.pipeline import Prepared, prepare
 from naogait.sim.config import SimConfig
 from naogait.sim.playback import simulate_batch
-from naogait.stability.evaluate import sim_stability
+from naogait.stability.sources import sim_stability
 
 PENALTY_MM = 1000.0
 
@@ -68,7 +68,7 @@ class Evaluation:
     note: str = ""
 
 
-def evaluate(
+def score(
     params: Sequence[GaitParams], threads: int = 2, cfg: SimConfig | None = None
 ) -> list[Evaluation]:
     """Simulate the gaits in parallel batches and score them (see the module docstring)."""

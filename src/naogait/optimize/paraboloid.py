@@ -41,14 +41,14 @@ class ParaboloidFit:
         return self.b[1], self.b[2]
 
 
-def model(b: np.ndarray, W: np.ndarray) -> np.ndarray:
+def surface(b: np.ndarray, W: np.ndarray) -> np.ndarray:
     """f_t of (7.6) for W (n, 2)."""
     return b[0] + (b[1] - W[:, 0]) ** 2 + (b[2] - W[:, 1]) ** 2
 
 
 def f_eps(b: np.ndarray, W: np.ndarray, F: np.ndarray) -> float:
     """(7.7)-(7.8): mean + population std of the absolute errors."""
-    e = np.abs(model(np.asarray(b, dtype=float), W) - F)
+    e = np.abs(surface(np.asarray(b, dtype=float), W) - F)
     return float(e.mean() + e.std())
 
 

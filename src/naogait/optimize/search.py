@@ -21,7 +21,7 @@ from scipy.optimize import differential_evolution
 
 from naogait.errors import ParameterError
 from naogait.gait.params import GaitParams
-from naogait.optimize.objective import Evaluation, check_names, evaluate, with_variable
+from naogait.optimize.objective import Evaluation, check_names, score, with_variable
 from naogait.sim.config import SimConfig
 from naogait.sim.model import sim_model
 from naogait.version import __version__
@@ -161,7 +161,7 @@ def search(
     def batch(X: np.ndarray) -> np.ndarray:
         X = np.atleast_2d(X.T)  # (S, dims)
         todo = [k for k, x in enumerate(X) if store.key(x) not in store.cache]
-        evals = evaluate([gait_at(base, names, X[k]) for k in todo], threads, cfg) if todo else []
+        evals = score([gait_at(base, names, X[k]) for k in todo], threads, cfg) if todo else []
         for k, e in zip(todo, evals, strict=True):
             store.add(X[k], e)
         count[0] += len(todo)

@@ -14,7 +14,7 @@ import numpy as np
 
 from naogait.gait import units as u
 from naogait.gait.params import GaitParams
-from naogait.optimize.objective import CANDIDATES, Evaluation, evaluate, with_variable
+from naogait.optimize.objective import CANDIDATES, Evaluation, score, with_variable
 from naogait.sim.config import SimConfig
 
 #: Lower limits of the non-negative candidates [mm]: a step below them is clipped.
@@ -65,7 +65,7 @@ def sensitivity(
             for sign in (-1, 1):
                 gaits.append(_moved(_moved(base, a, sign, steps), b, sign, steps))
                 keys.append((a, b, str(sign)))
-    evals = dict(zip(keys, evaluate(gaits, threads, cfg), strict=True))
+    evals = dict(zip(keys, score(gaits, threads, cfg), strict=True))
     single = {n: (evals[(n, "-1")], evals[(n, "1")]) for n in CANDIDATES}
     effect = {n: abs(single[n][1].objective - single[n][0].objective) for n in CANDIDATES}
     pair_map = (

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from naogait.gait.params import GaitParams
-from naogait.optimize.objective import Evaluation, evaluate, with_variable
+from naogait.optimize.objective import Evaluation, score, with_variable
 from naogait.optimize.paraboloid import TABLE_7_2, ParaboloidFit, fit
 from naogait.sim.config import SimConfig
 
@@ -40,11 +40,11 @@ def thesis_optimisation(
     """Run the method of chapter 7 around ``base`` (default W1 = dy_p, W2 = dz_f), simulating
     with ``cfg`` (default :class:`SimConfig`)."""
     gaits = [with_variable(with_variable(base, names[0], w1), names[1], w2) for w1, w2 in points]
-    evals = evaluate(gaits, threads, cfg)
+    evals = score(gaits, threads, cfg)
     F = np.array([e.objective for e in evals])
     fitted = fit(points, F)
     w1, w2 = fitted.optimum
     best = with_variable(with_variable(base, names[0], w1), names[1], w2)
     return ThesisOptimisation(
-        names, points, tuple(gaits), tuple(evals), fitted, best, evaluate([best], threads, cfg)[0]
+        names, points, tuple(gaits), tuple(evals), fitted, best, score([best], threads, cfg)[0]
     )

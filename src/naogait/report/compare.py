@@ -15,7 +15,7 @@ from naogait.pipeline import GaitRun
 from naogait.sim.config import SimConfig
 from naogait.sim.controls import playback_model
 from naogait.sim.feedforward import motor_feedforward
-from naogait.stability.evaluate import zmp_rms_from_model
+from naogait.stability.sources import zmp_rms_from_model
 
 THESIS_TABLE_7_3 = {  # F_eR, F_eL [mm] as printed
     "aldebaran": (44.315462, 43.408217),
@@ -40,7 +40,7 @@ def over_limit(jt: JointTrajectory, cfg: SimConfig | None = None) -> list[str]:
     cfg = cfg or SimConfig()
     sim = playback_model(jt, cfg.replace(freeze_still_joints=False))
     tau = np.abs(motor_feedforward(jt, sim)).max(axis=0)
-    limit = sim.model.actuator_forcerange[: sim.n_motors, 1]
+    limit = sim.mj.actuator_forcerange[: sim.n_motors, 1]
     names = [c.JOINT_NAMES[j] for j in np.flatnonzero(sim.ctrl_idx >= 0)]
     return [
         f"{n} {t:.2f}/{lim:.2f} N m" for n, t, lim in zip(names, tau, limit, strict=True) if t > lim

@@ -6,7 +6,7 @@ import numpy as np
 from matplotlib.axes import Axes
 
 from naogait.dynamics.newton_euler import body_motion
-from naogait.dynamics.tree import rooted_tree
+from naogait.dynamics.rooted_tree import rooted_tree
 from naogait.gait.trajectory import GaitTrajectory
 from naogait.kinematics.joints import JointTrajectory
 from naogait.model import constants as c

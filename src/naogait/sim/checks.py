@@ -15,13 +15,13 @@ from naogait.sim.model import sim_model
 def model_summary(q: np.ndarray) -> dict[str, object]:
     """Mass, COM above the sole midpoint [m] and counts, at NAOqi posture q [rad]."""
     sim = sim_model()
-    data = mujoco.MjData(sim.model)
+    data = mujoco.MjData(sim.mj)
     sim.set_posture(data, q)
     return {
         "robot": "Nao V5",
         "joints": c.N_JOINTS,
         "motors": len(c.MOTOR_NAMES),
-        "bodies": sim.model.nbody - 1,
+        "bodies": sim.mj.nbody - 1,
         "total_mass_kg": TOTAL_MASS,
         "com_m": data.subtree_com[sim.torso_body].copy(),
         "torso_height_m": float(data.xpos[sim.torso_body, 2]),
@@ -32,7 +32,7 @@ def model_summary(q: np.ndarray) -> dict[str, object]:
 def mdh_vs_mujoco(n: int = 200, seed: int = 0) -> float:
     """Max |MDH - MuJoCo| over n random postures of the torso in the right sole frame [m or -]."""
     sim = sim_model()
-    data = mujoco.MjData(sim.model)
+    data = mujoco.MjData(sim.mj)
     rng = np.random.default_rng(seed)
     q = rng.uniform(c.LOWER, c.UPPER, size=(n, c.N_JOINTS))
     mdh = fk.leg_fk(q, "right").T_sole_torso
@@ -40,7 +40,7 @@ def mdh_vs_mujoco(n: int = 200, seed: int = 0) -> float:
     err = 0.0
     for k in range(n):
         data.qpos[sim.qpos_idx] = q[k]
-        mujoco.mj_kinematics(sim.model, data)
+        mujoco.mj_kinematics(sim.mj, data)
         T_ws, T_wt = np.eye(4), np.eye(4)
         T_ws[:3, :3], T_ws[:3, 3] = data.site_xmat[sole].reshape(3, 3), data.site_xpos[sole]
         T_wt[:3, :3] = data.xmat[sim.torso_body].reshape(3, 3)

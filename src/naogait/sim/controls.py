@@ -111,7 +111,7 @@ def controls(
     q = np.clip(q, lo, hi)
     if offsets is not None:
         q = q + offsets[sim.actuated]
-    m = sim.model
+    m = sim.mj
     kp = m.actuator_gainprm[: sim.n_motors, 0]
     kd = -m.actuator_biasprm[: sim.n_motors, 2]  # biasprm[2] = -kv = -kd
     need_ff = cfg.feedforward or not sim.actuated.all()
@@ -131,7 +131,7 @@ def controls(
 def initial_state(jt: JointTrajectory, sim: SimModel) -> np.ndarray:
     """The full physics state at rest on the floor in the first posture (at the planned torso
     pose when the trajectory has one)."""
-    data = mujoco.MjData(sim.model)
+    data = mujoco.MjData(sim.mj)
     T0 = None if jt.T_world_torso is None else jt.T_world_torso[0]
     sim.set_posture(data, jt.q[0], T0)
     return sim.state(data)
@@ -144,11 +144,11 @@ def replay(
     model and its data every ``every`` seconds (for viewers and videos)."""
     cfg = cfg or SimConfig()
     sim = playback_model(jt, cfg)
-    data = mujoco.MjData(sim.model)
-    mujoco.mj_setState(sim.model, data, initial_state(jt, sim), mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    data = mujoco.MjData(sim.mj)
+    mujoco.mj_setState(sim.mj, data, initial_state(jt, sim), mujoco.mjtState.mjSTATE_FULLPHYSICS)
     frame = max(1, round(every / cfg.timestep))
     for k, u in enumerate(controls(jt, sim, cfg).ctrl):
         data.ctrl[:] = u
-        mujoco.mj_step(sim.model, data)
+        mujoco.mj_step(sim.mj, data)
         if k % frame == 0:
-            yield sim.model, data
+            yield sim.mj, data

@@ -33,7 +33,7 @@ class SimModel:
     """MuJoCo model plus index arrays (index -1: the joint is frozen, or has no motor).
 
     Attributes:
-        model: the compiled ``mujoco.MjModel`` (this caller's own copy).
+        mj: the compiled ``mujoco.MjModel`` (this caller's own copy).
         qpos_idx: qpos address of each NAOqi joint, shape (24,).
         qvel_idx: qvel address of each NAOqi joint, shape (24,).
         ctrl_idx: for each NAOqi joint, its actuator index, or -1 for RHipYawPitch (driven
@@ -48,7 +48,7 @@ class SimModel:
         digest: a digest of the MJCF the model was compiled from.
     """
 
-    model: mujoco.MjModel
+    mj: mujoco.MjModel
     qpos_idx: np.ndarray
     qvel_idx: np.ndarray
     ctrl_idx: np.ndarray
@@ -75,7 +75,7 @@ class SimModel:
 
     def id(self, kind: mujoco.mjtObj, name: str) -> int:
         """Id of a named MuJoCo object; :class:`ModelDataError` if absent."""
-        i = int(mujoco.mj_name2id(self.model, kind, name))
+        i = int(mujoco.mj_name2id(self.mj, kind, name))
         if i < 0:
             raise ModelDataError(f"the model has no {kind.name} named {name!r}")
         return i
@@ -96,7 +96,7 @@ class SimModel:
         q = np.asarray(q, dtype=float).copy()
         for name, angle in self.frozen:
             q[c.JOINT_INDEX[name]] = angle
-        mujoco.mj_resetData(self.model, data)
+        mujoco.mj_resetData(self.mj, data)
         if T_world_torso is None:
             pose = fk.leg_fk(q[None], "right")
             T_sole_torso = pose.T_sole_torso[0]
@@ -107,12 +107,12 @@ class SimModel:
         data.qpos[3:7] = matrix_to_quat(T_world_torso[:3, :3])
         data.qpos[self.qpos_idx[self.moving]] = q[self.moving]
         data.ctrl[: self.n_motors] = q[self.ctrl_idx >= 0]
-        mujoco.mj_forward(self.model, data)
+        mujoco.mj_forward(self.mj, data)
 
     def state(self, data: mujoco.MjData) -> np.ndarray:
         """The full physics state of ``data``."""
-        out = np.empty(mujoco.mj_stateSize(self.model, _STATE))
-        mujoco.mj_getState(self.model, data, out, _STATE)
+        out = np.empty(mujoco.mj_stateSize(self.mj, _STATE))
+        mujoco.mj_getState(self.mj, data, out, _STATE)
         return out
 
 
@@ -147,7 +147,7 @@ def _compiled(
         sensors[str(name)] = slice(adr, adr + dim)
     n_motors = int((ctrl >= 0).sum())
     return SimModel(
-        model=model,
+        mj=model,
         qpos_idx=np.array([model.jnt_qposadr[j] if j >= 0 else -1 for j in jid]),
         qvel_idx=np.array([model.jnt_dofadr[j] if j >= 0 else -1 for j in jid]),
         ctrl_idx=ctrl,
@@ -178,7 +178,7 @@ def sim_model(
     of the compiled ``MjModel``."""
     base = _compiled(servo or ServoParams(), timestep, tuple(frozen), tuple(floor_quat), hfield)
     return SimModel(
-        copy.copy(base.model),
+        copy.copy(base.mj),
         base.qpos_idx,
         base.qvel_idx,
         base.ctrl_idx,

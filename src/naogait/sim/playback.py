@@ -76,7 +76,7 @@ def simulate_batch(
         ctrls = [controls(jt, sim, cfg) for jt in jts]
         states0 = np.stack([initial_state(jt, sim) for jt in jts])
         states, sensors = run_rollout(
-            sim.model, states0, pad_controls([u.ctrl for u in ctrls]), threads
+            sim.mj, states0, pad_controls([u.ctrl for u in ctrls]), threads
         )
         results |= dict(
             zip(

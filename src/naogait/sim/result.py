@@ -120,7 +120,7 @@ def build_result(
 
     ``motor_ff`` (S, 23) [N m]: the feedforward torques of all motors at every step, which
     are the torques of the model's frozen motors (zero velocity)."""
-    m = sim.model
+    m = sim.mj
     nq = m.nq
     sub = cfg.substeps
     walk = np.arange(n_settle, len(states), sub)

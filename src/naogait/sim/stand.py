@@ -65,17 +65,17 @@ def stand(q: np.ndarray, duration: float = 5.0, sim: SimModel | None = None) -> 
     if not (0.0 < duration <= 600.0):
         raise ParameterError("duration", duration, "must be a number of seconds in (0, 600]")
     sim = sim or sim_model()
-    data = mujoco.MjData(sim.model)
+    data = mujoco.MjData(sim.mj)
     sim.set_posture(data, q)
-    n = round(duration / sim.model.opt.timestep)
+    n = round(duration / sim.mj.opt.timestep)
     height, tilt = np.empty(n + 1), np.empty(n + 1)
     b = sim.torso_body
     for k in range(n + 1):
         if k:
-            mujoco.mj_step(sim.model, data)
+            mujoco.mj_step(sim.mj, data)
         height[k] = data.xpos[b, 2]
         tilt[k] = np.arccos(np.clip(data.xmat[b, 8], -1.0, 1.0))
-    t = np.arange(n + 1) * sim.model.opt.timestep
+    t = np.arange(n + 1) * sim.mj.opt.timestep
     return StandResult(
         t, height, tilt, float(np.max(np.abs(height - height[0]))), float(np.max(tilt))
     )
