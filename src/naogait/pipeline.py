@@ -96,7 +96,8 @@ def prepare(
 @dataclass(frozen=True)
 class GaitRun:
     """Everything computed for one gait: the prepared gait, its model dynamics, its
-    simulation, and delta_k*/delta_w* of the model, contact and FSR ZMPs."""
+    simulation, and delta_k*/delta_w* of the model, contact, FSR and naoqisim-FSR ZMPs
+    (:mod:`naogait.stability.sources`)."""
 
     prepared: Prepared
     dynamics: GaitDynamics
@@ -104,6 +105,7 @@ class GaitRun:
     model: StabilityReport
     contact: StabilityReport
     fsr: StabilityReport
+    naoqisim: StabilityReport
 
     @property
     def name(self) -> str:
@@ -135,6 +137,7 @@ def evaluate_runs(prepared: Sequence[Prepared], sims: Sequence[SimResult]) -> li
                 model_stability(d, p.trajectory),
                 sim_stability(r, p.trajectory, "contact"),
                 sim_stability(r, p.trajectory, "fsr"),
+                sim_stability(r, p.trajectory, "naoqisim"),
             )
         )
     return out

@@ -28,7 +28,12 @@ def test_compare_default_gaits(capsys: pytest.CaptureFixture[str], tmp_path: Pat
     for r in rows.values():
         assert r["zmp_sim_vs_model_rms_mm"] < 10.0
         assert r["servo_torque_over_limit"] == []
-    assert "Measured ordering" in info["explanation"]
+    # the thesis's figures, as it computed them: from naoqisim's FSR values (measured means
+    # 47.3, 30.7, 30.6 mm against the thesis's 43.9, 37.5, 30.8)
+    naoqi = {g: r["delta_w_naoqisim_R_mm"] + r["delta_w_naoqisim_L_mm"] for g, r in rows.items()}
+    assert naoqi["aldebaran"] > naoqi["double-support"] and naoqi["aldebaran"] > naoqi["optimized"]
+    assert rows["aldebaran"]["thesis_gait"] == "aldebaran"
+    assert "naoqisim" in info["explanation"] and "contact ZMP" in info["explanation"]
     page = (tmp_path / "index.html").read_text()
     assert page.count("data:image/png;base64,") >= 6 and "Table 7.3" in page
 

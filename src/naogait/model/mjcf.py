@@ -138,6 +138,8 @@ def _sensors(motors: list[str]) -> list[str]:
     for site in ("torso", "l_sole", "r_sole"):
         out.append(f'    <framepos name="{site}_pos" objtype="site" objname="{site}"/>')
         out.append(f'    <framequat name="{site}_quat" objtype="site" objname="{site}"/>')
+    for site in ("l_sole", "r_sole"):
+        out.append(f'    <force name="{site}_force" site="{site}"/>')
     for name in motors:
         out.append(f'    <actuatorfrc name="{name}_torque" actuator="{name}"/>')
     out.append('    <gyro name="gyro" site="imu"/>')
@@ -177,7 +179,15 @@ def _body_xml(
         f'{pad}  <inertial pos="{_f(*ine.com)}" mass="{ine.mass:.17g}" '
         f'fullinertia="{_f(*inertia[[0, 1, 2, 0, 0, 1], [0, 1, 2, 1, 2, 2]])}"/>'
     )
-    lines += [f"{pad}  {g}" for g in _geoms(body.name)]
+    geoms = _geoms(body.name)
+    if body.name.endswith("_ankle"):  # the sole: a massless child welded to the ankle body,
+        # so that a force sensor reads the ground's whole force on the foot (its site frame)
+        side = "left" if body.name[0] == "l" else "right"
+        lines.append(f'{pad}  <body name="{tree.SOLE_SITE[side]}_link">')
+        lines += [f"{pad}    {g}" for g in geoms]
+        lines.append(f"{pad}  </body>")
+    else:
+        lines += [f"{pad}  {g}" for g in geoms]
     for child in tree.children(body.name):
         lines += _body_xml(child, servo, indent + 1, frozen)
     lines.append(f"{pad}</body>")

@@ -14,6 +14,7 @@ from naogait.model import constants as c
 from naogait.pipeline import GaitRun
 from naogait.sim.config import SimConfig
 from naogait.sim.controls import playback_model
+from naogait.sim.energy import charge_per_phase
 from naogait.sim.feedforward import motor_feedforward
 from naogait.stability.sources import zmp_rms_from_model
 
@@ -47,40 +48,60 @@ def over_limit(jt: JointTrajectory, cfg: SimConfig | None = None) -> list[str]:
     ]
 
 
+#: The ZMP sources of the table: key prefix -> (GaitRun attribute, what it is).
+SOURCES = {
+    "delta_w_model": ("model", "the model ZMP (Newton-Euler on the planned motion)"),
+    "delta_w_sim": ("contact", "the simulated contact ZMP (the physical reference)"),
+    "delta_w_fsr": ("fsr", "the simulated FSRs under a rigid sole (naogait's sensor model)"),
+    "delta_w_naoqisim": (
+        "naoqisim",
+        "the FSR values Webots for Nao (naoqisim) infers, computed the thesis's way",
+    ),
+}
+
+
 def table(runs: list[GaitRun], cfg: SimConfig | None = None) -> list[dict[str, object]]:
     """One row per gait, like Table 7.3 plus the walk's outcome (mm, J, A s)."""
     rows = []
     for g in runs:
         r = g.sim
         thesis = thesis_figures(g.traj.params)
-        rows.append(
-            {
-                "gait": g.name,
-                "W1_dy_p_mm": g.traj.params.dy_p.cruise * 1e3,
-                "W2_dz_f_mm": g.traj.params.dz_f.cruise * 1e3,
-                "delta_w_model_R_mm": g.model.delta_w["right"] * 1e3,
-                "delta_w_model_L_mm": g.model.delta_w["left"] * 1e3,
-                "delta_w_sim_R_mm": g.contact.delta_w["right"] * 1e3,
-                "delta_w_sim_L_mm": g.contact.delta_w["left"] * 1e3,
-                "delta_w_fsr_R_mm": g.fsr.delta_w["right"] * 1e3,
-                "delta_w_fsr_L_mm": g.fsr.delta_w["left"] * 1e3,
-                "delta_k_sim_mm": [round(s.delta_k * 1e3, 2) for s in g.contact.steps],
-                "zmp_sim_vs_model_rms_mm": zmp_rms_from_model(r, g.dynamics) * 1e3,
-                "zmp_margin_model_min_mm": float(g.dynamics.margin.min() * 1e3),
-                "servo_torque_over_limit": over_limit(g.joints, cfg),
-                "feedforward": r.feedforward,
-                "fell": r.fell,
-                "fall_time_s": r.t_fall if r.fell else None,
-                "distance_m": r.distance,
-                "speed_m_s": r.speed,
-                "lateral_deviation_mm": r.lateral_deviation * 1e3,
-                "heading_error_deg": float(np.degrees(r.heading_error)),
-                "energy_j": r.energy.total_energy,
-                "charge_a_s": r.energy.total_charge,
-                "thesis_F_eR_F_eL_mm": thesis[1] if thesis else None,
-                "thesis_gait": thesis[0] if thesis else None,
-            }
-        )
+        s = g.traj.schedule
+        e = r.energy
+        row: dict[str, object] = {
+            "gait": g.name,
+            "W1_dy_p_mm": g.traj.params.dy_p.cruise * 1e3,
+            "W2_dz_f_mm": g.traj.params.dz_f.cruise * 1e3,
+        }
+        for key, (attr, _) in SOURCES.items():
+            rep = getattr(g, attr)
+            row[f"{key}_R_mm"] = rep.delta_w["right"] * 1e3
+            row[f"{key}_L_mm"] = rep.delta_w["left"] * 1e3
+        row |= {
+            "delta_k_sim_mm": [round(st.delta_k * 1e3, 2) for st in g.contact.steps],
+            "zmp_sim_vs_model_rms_mm": zmp_rms_from_model(r, g.dynamics) * 1e3,
+            "zmp_margin_model_min_mm": float(g.dynamics.margin.min() * 1e3),
+            "fsr_clipped_fraction": float(r.fsr_clipped.mean()),
+            "servo_torque_over_limit": over_limit(g.joints, cfg),
+            "ik_error_max_deg": float(np.degrees(g.joints.ik_error.max())),
+            "feedforward": r.feedforward,
+            "fell": r.fell,
+            "fall_time_s": r.t_fall if r.fell else None,
+            "distance_m": r.distance,
+            "speed_m_s": r.speed,
+            "lateral_deviation_mm": r.lateral_deviation * 1e3,
+            "heading_error_deg": float(np.degrees(r.heading_error)),
+            "energy_j": e.total_energy,
+            "charge_a_s": e.total_charge,
+            "leg_energy_j": float(e.energy[e.leg_motors].sum()),
+            "swing_time_s": float(np.median(s.t_end - s.t_lift)),
+            "double_support_charge_a_s": float(
+                charge_per_phase(r.t, e.current, s.t_start, s.t_lift, s.t_end).step_double.sum()
+            ),
+            "thesis_F_eR_F_eL_mm": thesis[1] if thesis else None,
+            "thesis_gait": thesis[0] if thesis else None,
+        }
+        rows.append(row)
     return rows
 
 
@@ -99,37 +120,34 @@ def ordering(rows: list[dict[str, object]], key: str) -> list[str]:
     return [str(r["gait"]) for r in sorted(rows, key=score, reverse=True)]
 
 
+THESIS_ORDER = ["aldebaran", "double-support", "optimized"]
+
+
 def explanation(rows: list[dict[str, object]]) -> str:
-    """The measured orderings and what they mean, compared with the thesis."""
-    thesis = ["aldebaran", "double-support", "optimized"]
-    model_order, sim_order = ordering(rows, "delta_w_model"), ordering(rows, "delta_w_sim")
-    parts = [
-        f"Measured ordering, least to most stable, by the model ZMP: "
-        f"{' > '.join(model_order)}; by the simulated contact ZMP: {' > '.join(sim_order)}."
-    ]
+    """The measured orderings by each ZMP, compared with the thesis's (which it computed from
+    Webots's FSRs), and what separates the figures."""
+    parts = []
     as_thesis = {str(r["gait"]): r["thesis_gait"] for r in rows if r.get("thesis_gait")}
-    model_order = [str(as_thesis[n]) for n in model_order if n in as_thesis]
-    sim_order = [str(as_thesis[n]) for n in sim_order if n in as_thesis]
-    if set(thesis) <= set(as_thesis.values()):
-        parts.append(
-            "The thesis finds aldebaran > double-support > optimized (Table 7.3). "
-            + (
-                "The model-ZMP indices agree with it. "
-                if model_order == thesis
-                else "The model-ZMP indices do not reproduce it. "
-            )
-            + (
-                "The simulated indices agree with it."
-                if sim_order == thesis
-                else "The simulated indices do not; the column zmp_sim_vs_model_rms_mm shows "
-                "how far each simulated walk departs from its planned ZMP (a few mm when the "
-                "servos deliver the planned torques; tens of mm when joints saturate or the "
-                "servos sag). Neither the gaits nor the physics were tuned to change this "
-                "(docs/simulation.md)."
-            )
+    for key, (_, what) in SOURCES.items():
+        order = ordering(rows, key)
+        agree = ""
+        if set(THESIS_ORDER) <= set(as_thesis.values()):
+            same = [str(as_thesis[n]) for n in order if n in as_thesis] == THESIS_ORDER
+            agree = " (the thesis's ordering)" if same else " (not the thesis's ordering)"
+        parts.append(f"by {what}: {' > '.join(order)}{agree}")
+    text = ["Least to most stable, " + "; ".join(parts) + "."]
+    if as_thesis:
+        text.append(
+            "The thesis's Table 7.3 (aldebaran > double-support > optimized) was computed from "
+            "the FSR values of Webots for Nao, which naoqisim infers from each foot's force "
+            "vector (F_z/3.4 +- 1.5 F_x +- 1.15 F_y, clipped to 25 N, 60 ms filter) rather "
+            "than from the pressure under the sole: compare it with the naoqisim column; the "
+            "contact-ZMP column is where the ZMP physically is, and the two differ by the "
+            "tangential forces and the filter's lag that the naoqisim values carry "
+            "(docs/stability.md)."
         )
     if not all(r["feedforward"] for r in rows):
-        parts.append(
+        text.append(
             "These walks were simulated with pure PD servos, without the torque feedforward: "
             "the servos sag under load (tau / kp), so each swing foot lands early and tilted "
             "and the walks depart from their plans (zmp_sim_vs_model_rms_mm)."
@@ -140,20 +158,40 @@ def explanation(rows: list[dict[str, object]]) -> str:
         if r["servo_torque_over_limit"]
     ]
     if over:
-        parts.append(
+        text.append(
             "The planned motion asks more torque than the servos give for "
             + "; ".join(over)
-            + ": in simulation these joints saturate and track their targets less well, "
-            "which also degrades those walks."
+            + ": in simulation these joints saturate and track their targets less well."
         )
-    return " ".join(parts)
+    return " ".join(text)
+
+
+def energy_explanation(rows: list[dict[str, object]]) -> str:
+    """What the energy and charge columns measure and why the gaits differ (docs/simulation.md,
+    "Why the thesis's energy finding is not reproduced")."""
+    parts = [
+        f"{r['gait']}: {float(r['energy_j']):.1f} J, {float(r['charge_a_s']):.1f} A s "  # type: ignore[arg-type]
+        f"(swing {float(r['swing_time_s']):.2f} s, lift {float(r['W2_dz_f_mm']):.1f} mm)"  # type: ignore[arg-type]
+        for r in rows
+    ]
+    return (
+        "Estimated from the simulated torques (energy = integral |tau omega| dt; charge from "
+        "the motor model beside the current figure). "
+        + "; ".join(parts)
+        + ". A double-support phase shortens each swing (the same step in less time: more "
+        "knee and hip work) and a higher lift adds work; most of the charge is the holding "
+        "torque of knees and hip rolls, common to every gait. That is a property of these "
+        "open-loop gaits, not a modelling error: with the thesis's parameters the double-"
+        "support gaits cost more energy here, whereas the thesis measured NAOqi's own "
+        "closed-loop walk on the robot against its replayed gaits (docs/simulation.md)."
+    )
 
 
 def text_table(rows: list[dict[str, object]]) -> str:
     """The comparison table as plain text (what ``naogait compare`` prints)."""
     lines = [
-        f"{'gait':16s} {'dw* model R/L':>15s} {'dw* sim R/L':>15s} {'fell':>5s} "
-        f"{'dist m':>7s} {'speed':>6s} {'lat mm':>7s} {'E J':>6s} {'Q A s':>6s} thesis R/L"
+        f"{'gait':16s} {'dw* model R/L':>15s} {'dw* contact':>15s} {'dw* naoqisim':>15s} "
+        f"{'fell':>5s} {'dist m':>7s} {'speed':>6s} {'E J':>6s} {'Q A s':>6s} thesis R/L"
     ]
     for r in rows:
         v = {
@@ -165,8 +203,9 @@ def text_table(rows: list[dict[str, object]]) -> str:
         thesis = f"{th[0]:.1f}/{th[1]:.1f}" if isinstance(th, tuple) else "-"
         lines.append(
             f"{r['gait']!s:16s} {v['delta_w_model_R_mm']:7.1f}/{v['delta_w_model_L_mm']:<7.1f}"
-            f" {v['delta_w_sim_R_mm']:7.1f}/{v['delta_w_sim_L_mm']:<7.1f} {r['fell']!s:>5s}"
-            f" {v['distance_m']:7.3f} {v['speed_m_s']:6.3f} {v['lateral_deviation_mm']:7.1f}"
+            f" {v['delta_w_sim_R_mm']:7.1f}/{v['delta_w_sim_L_mm']:<7.1f}"
+            f" {v['delta_w_naoqisim_R_mm']:7.1f}/{v['delta_w_naoqisim_L_mm']:<7.1f}"
+            f" {r['fell']!s:>5s} {v['distance_m']:7.3f} {v['speed_m_s']:6.3f}"
             f" {v['energy_j']:6.1f} {v['charge_a_s']:6.1f} {thesis}"
         )
     return "\n".join(lines)

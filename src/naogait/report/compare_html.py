@@ -9,7 +9,7 @@ import html
 import numpy as np
 
 from naogait.pipeline import GaitRun
-from naogait.report.compare import explanation
+from naogait.report.compare import energy_explanation, explanation
 from naogait.report.figures import new_figure, png_bytes
 
 
@@ -112,7 +112,14 @@ def figures(runs: list[GaitRun]) -> list[tuple[str, str]]:
     ax.bar([g.name for g in runs], [g.sim.energy.total_charge for g in runs])
     ax.set_title("total charge (Fig. 7.15)", fontsize=9)
     ax.set_ylabel("A s")
-    out.append(("Estimated joint currents (simulation)", _img(fig)))
+    from naogait.report.energy_figures import ESTIMATE_NOTE
+
+    out.append(
+        (
+            "Estimated motor currents from the simulated torques (Figs. 7.12-7.15)",
+            _img(fig) + f"<p><small>{html.escape(ESTIMATE_NOTE)}</small></p>",
+        )
+    )
     for g in runs:
         fig = new_figure(13.0, 4.0)
         draw_sticks(fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2), g.traj, g.joints)
@@ -133,7 +140,12 @@ def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
         "delta_w_sim_L_mm",
         "delta_w_fsr_R_mm",
         "delta_w_fsr_L_mm",
+        "delta_w_naoqisim_R_mm",
+        "delta_w_naoqisim_L_mm",
+        "thesis_F_eR_F_eL_mm",
         "zmp_sim_vs_model_rms_mm",
+        "fsr_clipped_fraction",
+        "ik_error_max_deg",
         "feedforward",
         "fell",
         "distance_m",
@@ -142,7 +154,8 @@ def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
         "heading_error_deg",
         "energy_j",
         "charge_a_s",
-        "thesis_F_eR_F_eL_mm",
+        "swing_time_s",
+        "double_support_charge_a_s",
         "servo_torque_over_limit",
     ]
 
@@ -173,11 +186,14 @@ def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
 td,th{{border:1px solid #aaa;padding:3px 6px;font-size:12px}}img{{max-width:100%}}</style>
 </head><body>
 <h1>Nao V5 gait comparison (thesis chapter 7)</h1>
-<p>Stability index δw* (7.4), in mm (smaller is more stable), from the model ZMP (Newton-Euler on
-the planned motion), from the simulated contact ZMP and from the simulated FSR ZMP (MuJoCo).
-Energy and charge are estimates from the simulated actuator torques (docs/simulation.md).</p>
+<p>Stability index δw* (7.4), in mm (smaller is more stable), from four ZMPs: the model ZMP
+(Newton-Euler on the planned motion), the simulated contact ZMP (where the ZMP physically is),
+the simulated FSRs under a rigid sole, and the FSR values Webots for Nao infers (naoqisim), which
+is how the thesis computed its Table 7.3. Energy and charge are estimates from the simulated
+actuator torques (docs/simulation.md).</p>
 <table><tr>{head}</tr>{body}</table>
 <p>{html.escape(explanation(rows))}</p>
+<p>{html.escape(energy_explanation(rows))}</p>
 {figs}
 <h2>Parameters</h2>{params}
 </body></html>

@@ -15,6 +15,7 @@ from naogait.kinematics.joints import JointTrajectory
 from naogait.model import constants as c
 from naogait.sim.config import SimConfig
 from naogait.sim.energy import Energy, energy_from_steps
+from naogait.sim.fsr import naoqisim, rigid_plate
 from naogait.sim.model import SimModel
 from naogait.spatial import quat_to_matrix, tilt, wrap_angle, yaw
 
@@ -34,8 +35,12 @@ class SimResult:
         cop: exact centre of pressure of each foot from the contacts [m], (M, 2, 2) (left,
             right; the sole centroid when the foot carries nothing); load: its normal force [N].
         zmp_contact: total ZMP from the contact forces [m], (M, 2).
-        zmp_fsr: total ZMP from the clipped FSR readings at the FSR positions, as the thesis
-            computes it [m], (M, 2).
+        zmp_fsr: total ZMP from the clipped FSR readings at the FSR positions [m], (M, 2)
+            (the readings: :func:`naogait.sim.fsr.rigid_plate`).
+        foot_force: the ground's force on each foot in its sole frame [N], (M, 2, 3).
+        fsr_naoqisim: the 8 FSR values as Webots for Nao (naoqisim) infers them from each
+            foot's force, the thesis's sensors [N], (M, 8) (:func:`naogait.sim.fsr.naoqisim`);
+            zmp_naoqisim: the ZMP from them at the FSR positions [m], (M, 2).
         torso_pos: torso origin [m], (M, 3) (world); torso_quat (w, x, y, z), (M, 4);
             torso_tilt [rad].
         sole_pos: origins of the l_sole and r_sole frames [m], (M, 2, 3); sole_quat their
@@ -60,6 +65,9 @@ class SimResult:
     load: np.ndarray
     zmp_contact: np.ndarray
     zmp_fsr: np.ndarray
+    foot_force: np.ndarray
+    fsr_naoqisim: np.ndarray
+    zmp_naoqisim: np.ndarray
     torso_pos: np.ndarray
     torso_quat: np.ndarray
     torso_tilt: np.ndarray
@@ -126,27 +134,37 @@ def build_result(
     walk = np.arange(n_settle, len(states), sub)
     t = (walk - n_settle + 1) * cfg.timestep
     s = sensors[walk]
-    fsr_raw = np.concatenate([sim.sensor(s, n) for n in FSR_ORDER], axis=1)
-    fsr = np.clip(fsr_raw, 0.0, cfg.fsr_max)
+    corner = np.concatenate([sim.sensor(s, n) for n in FSR_ORDER], axis=1)  # zone forces
     torso_pos, torso_quat = sim.sensor(s, "torso_pos"), sim.sensor(s, "torso_quat")
     Rf = jt.floor.R_world_floor
-    cop, load, fsr_pts, sole_pos, sole_quat = [], [], [], [], []
+    cop, load, fsr_pts, sole_pos, sole_quat, raw, force, naoqi = [], [], [], [], [], [], [], []
     sides: tuple[c.Side, c.Side] = ("left", "right")
+    dt = sub * cfg.timestep
     for k, side in enumerate(sides):
         pos = sim.sensor(s, f"{side[0]}_sole_pos")
         quat = sim.sensor(s, f"{side[0]}_sole_quat")
         sole_pos.append(pos)
         sole_quat.append(quat)
         R_sole = quat_to_matrix(quat)
-        corners = _points(pos, R_sole, c.sole_corners_fsr_order(side), Rf)
+        local = c.sole_corners_fsr_order(side)
+        corners = _points(pos, R_sole, local, Rf)
         centre = corners.mean(axis=1)
-        zone = fsr_raw[:, 4 * k : 4 * k + 4]
+        zone = corner[:, 4 * k : 4 * k + 4]
         cop.append(_cop(zone, corners, centre))
-        load.append(zone.sum(axis=1))
+        foot_load = zone.sum(axis=1)
+        load.append(foot_load)
+        raw.append(rigid_plate(foot_load, _cop(zone, local[None], local.mean(axis=0)), side))
+        force.append(-sim.sensor(s, f"{side[0]}_sole_force"))  # the sensor reads the foot's
+        naoqi.append(naoqisim(force[-1], dt))  # force on its sole: the ground's is opposite
         fsr_pts.append(_points(pos, R_sole, c.fsr_positions(side), Rf))
     cop_a, load_a = np.stack(cop, axis=1), np.stack(load, axis=1)
     zmp_contact = _cop(load_a, cop_a, cop_a.mean(axis=1))
-    zmp_fsr = _cop(fsr, np.concatenate(fsr_pts, axis=1), cop_a.mean(axis=1))
+    fsr_raw = np.concatenate(raw, axis=1)
+    fsr = np.clip(fsr_raw, 0.0, cfg.fsr_max)
+    points = np.concatenate(fsr_pts, axis=1)
+    zmp_fsr = _cop(fsr, points, cop_a.mean(axis=1))
+    fsr_naoqisim = np.concatenate(naoqi, axis=1)
+    zmp_naoqisim = _cop(fsr_naoqisim, points, cop_a.mean(axis=1))
     R = quat_to_matrix(torso_quat)
     # the torso's tilt from the floor's normal (its upright on a planned slope is vertical:
     # measured from the world vertical)
@@ -187,6 +205,9 @@ def build_result(
         load=load_a,
         zmp_contact=zmp_contact,
         zmp_fsr=zmp_fsr,
+        foot_force=np.stack(force, axis=1),
+        fsr_naoqisim=fsr_naoqisim,
+        zmp_naoqisim=zmp_naoqisim,
         torso_pos=torso_pos,
         torso_quat=torso_quat,
         torso_tilt=torso_tilt,

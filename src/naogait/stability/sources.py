@@ -1,9 +1,11 @@
 """Stability of simulated and model walks: the ZMP sources the thesis compares.
 
 Sources (:data:`ZmpSource`): ``model`` (Newton-Euler on the planned motion, on the planned
-soles), ``contact`` (the simulated contact forces, on the simulated soles) and ``fsr`` (the
-simulated FSR readings at the FSR positions, as the thesis computes it). Simulated indices
-use the samples up to a fall. All in the floor's plane.
+soles), ``contact`` (the simulated contact forces, on the simulated soles; the physical
+reference), ``fsr`` (naogait's model of the four sensors per foot under a rigid sole,
+:func:`naogait.sim.fsr.rigid_plate`) and ``naoqisim`` (the FSR values Webots for Nao infers,
+the thesis's sensors, :func:`naogait.sim.fsr.naoqisim`). Simulated indices use the samples up
+to a fall. All in the floor's plane.
 """
 
 from __future__ import annotations
@@ -18,8 +20,9 @@ from naogait.gait.trajectory import GaitTrajectory
 from naogait.sim.result import SimResult
 from naogait.stability.indices import StabilityReport, step_indices
 
-ZmpSource = Literal["model", "contact", "fsr"]
-ZMP_SOURCES: tuple[ZmpSource, ...] = ("model", "contact", "fsr")
+ZmpSource = Literal["model", "contact", "fsr", "naoqisim"]
+ZMP_SOURCES: tuple[ZmpSource, ...] = ("model", "contact", "fsr", "naoqisim")
+SIMULATED: dict[str, str] = {"contact": "zmp_contact", "fsr": "zmp_fsr", "naoqisim": "zmp_naoqisim"}
 
 
 def sim_stability(
@@ -27,9 +30,9 @@ def sim_stability(
 ) -> StabilityReport:
     """Indices of a simulated walk from the contact ZMP (``contact``) or the FSR ZMP (``fsr``),
     on the simulated soles, up to a fall."""
-    if source not in ("contact", "fsr"):
-        raise ParameterError("source", source, "a simulated ZMP is 'contact' or 'fsr'")
-    zmp = r.zmp_contact if source == "contact" else r.zmp_fsr
+    if source not in SIMULATED:
+        raise ParameterError("source", source, f"a simulated ZMP is one of {', '.join(SIMULATED)}")
+    zmp = getattr(r, SIMULATED[source])
     valid = r.t < r.t_fall if r.fell else None
     soles = {side: r.T_world_sole(side) for side in ("left", "right")}
     return step_indices(r.t, zmp, soles, traj.schedule, valid, traj.floor.R_world_floor)
