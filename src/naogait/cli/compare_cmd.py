@@ -3,11 +3,19 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
-from naogait.cli.common import add_sim_args, add_threads, output_dir, sim_config, to_json
+from naogait.cli.common import (
+    UsageError,
+    add_sim_args,
+    add_threads,
+    output_dir,
+    sim_config,
+    to_json,
+)
 from naogait.report.compare import text_table
-from naogait.report.main_job import DEFAULT_GAITS, compare, write_comparison
+from naogait.report.main_job import DEFAULT_GAITS, DEFAULT_TRIALS, compare, write_comparison
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -20,6 +28,13 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     )
     p.add_argument("--out", default="report", help="report directory (default report/)")
     add_threads(p)
+    p.add_argument(
+        "--trials",
+        type=int,
+        default=DEFAULT_TRIALS,
+        help=f"perturbed trials per gait (default {DEFAULT_TRIALS}; 0: no robustness)",
+    )
+    p.add_argument("--no-pushes", action="store_true", help="skip the push-limit search")
     p.add_argument("--json", action="store_true", help="print the table as JSON")
     add_sim_args(p)
     p.set_defaults(run=run)
@@ -27,7 +42,16 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
 
 def run(args: argparse.Namespace) -> int:
     folder = output_dir(args.out)
-    result = compare(args.gaits, sim_config(args), args.threads)
+    if args.trials < 0:
+        raise UsageError("--trials must be >= 0 (0: no robustness trials)")
+    result = compare(
+        args.gaits,
+        sim_config(args),
+        args.threads,
+        args.trials,
+        not args.no_pushes,
+        progress=lambda msg: print(f"naogait: {msg}", file=sys.stderr),
+    )
     write_comparison(result, folder)
     if args.json:
         print(to_json({"rows": result.rows, "explanation": result.explanation}))

@@ -207,6 +207,5 @@ def motor_current(
     ``|tau_motor| / k_t + I0``."""
     k = motors.per_motor(names)
     kt, eta, i0, ratio = k[:, 0], k[:, 1], k[:, 2], k[:, 3]
-    s = np.tanh(np.sign(tau) * omega / GEAR_SPEED_SCALE)
-    tau_motor = tau / ratio * eta ** (-s)
-    return np.abs(tau_motor) / kt + i0
+    s = np.tanh(omega * np.sign(tau) / GEAR_SPEED_SCALE)
+    return np.abs(tau) * np.exp(-s * np.log(eta)) / (ratio * kt) + i0

@@ -46,7 +46,13 @@ SOLE_SOLREF = (0.004, 1.5)
 FLOOR_FRICTION = 1.0  # sliding friction coefficient [-]
 
 # contype/conaffinity bits: floor 1; soles 2 (collide with floor and each other); others 4.
-_FLOOR, _SOLE, _OTHER = (1, 6), (2, 3), (4, 1)
+# contype/conaffinity bits: floor 1; sole corners 2 (floor only); other geoms 4 (floor only);
+# sole boxes 8 (the other sole only: the feet cannot pass through each other).
+_FLOOR, _CORNER, _OTHER, _SOLE_BOX = (1, 6), (2, 1), (4, 1), (8, 8)
+#: Radius of the four contact spheres at the sole's corners [m] (their lowest points lie on
+#: the sole plane; on a plane they give the box's vertex contacts, on a height field they
+#: are an order of magnitude cheaper than a box).
+CORNER_RADIUS = 0.001
 
 
 def _f(*xs: float) -> str:
@@ -87,13 +93,19 @@ def _geoms(body: str) -> list[str]:
         side: c.Side = "left" if body[0] == "l" else "right"
         x0, x1, y0, y1 = c.sole_rect(side)
         h = c.SOLE_THICKNESS / 2.0
+        friction = f'friction="{FLOOR_FRICTION} 0.005 0.0001"'
         sole = (
             f'<geom name="{tree.SOLE_SITE[side]}_geom" type="box" '
             f'size="{_f((x1 - x0) / 2, (y1 - y0) / 2, h)}" '
             f'pos="{_f((x1 + x0) / 2, (y1 + y0) / 2, -c.FOOT_HEIGHT + h)}" '
-            f'contype="{_SOLE[0]}" conaffinity="{_SOLE[1]}" friction="{FLOOR_FRICTION} 0.005 '
-            f'0.0001" group="3"/>'
+            f'contype="{_SOLE_BOX[0]}" conaffinity="{_SOLE_BOX[1]}" {friction} group="3"/>'
         )
+        corners = [
+            f'<geom name="{tree.SOLE_SITE[side]}_corner{k}" type="sphere" '
+            f'size="{CORNER_RADIUS:.17g}" pos="{_f(x, y, -c.FOOT_HEIGHT + CORNER_RADIUS)}" '
+            f'contype="{_CORNER[0]}" conaffinity="{_CORNER[1]}" {friction} group="3"/>'
+            for k, (x, y) in enumerate(c.sole_corners_fsr_order(side))
+        ]
         sites = [
             f'<site name="{tree.SOLE_SITE[side]}" pos="0 0 {-c.FOOT_HEIGHT:.17g}" size="0.005"/>'
         ]
@@ -106,7 +118,7 @@ def _geoms(body: str) -> list[str]:
                 f'size="{_f((zx1 - zx0) / 2, (zy1 - zy0) / 2, 0.006)}" '
                 f'pos="{_f((zx1 + zx0) / 2, (zy1 + zy0) / 2, -c.FOOT_HEIGHT)}"/>'
             )
-        return [sole, *sites]
+        return [sole, *corners, *sites]
     return []
 
 

@@ -11,6 +11,29 @@ import numpy as np
 from naogait.pipeline import GaitRun
 from naogait.report.compare import energy_explanation, explanation
 from naogait.report.figures import new_figure, png_bytes
+from naogait.robustness.report import RobustnessReport
+
+
+def robustness_text(robust: list[RobustnessReport], rows: list[dict[str, object]]) -> str:
+    """Which gait is most robust, and whether that agrees with delta_w*."""
+    from naogait.report.compare import ordering
+
+    stablest = ordering(rows, "delta_w_sim")[-1]
+    best = max(
+        robust, key=lambda r: (r.survival_rate, min(r.pushes.worst().values()) if r.pushes else 0)
+    )
+    parts = [
+        f"{r.name}: survival {100 * r.survival_rate:.0f} % (95 % CI "
+        f"{100 * r.survival_ci95[0]:.0f}-{100 * r.survival_ci95[1]:.0f} %)"
+        + (f", weakest push {min(r.pushes.worst().values()):.2f} N s" if r.pushes else "")
+        for r in robust
+    ]
+    return (
+        f"Perturbed trials ({robust[0].trials} per gait, default perturbations): "
+        + "; ".join(parts)
+        + f". Most robust: {best.name}; most stable by delta_w* (contact ZMP): {stablest} — "
+        + ("the two agree." if best.name == stablest else "they disagree.")
+    )
 
 
 def _img(fig: object) -> str:
@@ -128,7 +151,9 @@ def figures(runs: list[GaitRun]) -> list[tuple[str, str]]:
     return out
 
 
-def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
+def html_report(
+    runs: list[GaitRun], rows: list[dict[str, object]], robust: list[RobustnessReport] | None = None
+) -> str:
     """A self-contained HTML page (figures embedded)."""
     cols = [
         "gait",
@@ -143,6 +168,18 @@ def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
         "delta_w_naoqisim_R_mm",
         "delta_w_naoqisim_L_mm",
         "thesis_F_eR_F_eL_mm",
+        *(
+            [
+                "survival_rate",
+                "survival_ci95",
+                "max_push_forward_Ns",
+                "max_push_backward_Ns",
+                "max_push_left_Ns",
+                "max_push_right_Ns",
+            ]
+            if robust
+            else []
+        ),
         "zmp_sim_vs_model_rms_mm",
         "fsr_clipped_fraction",
         "ik_error_max_deg",
@@ -160,6 +197,8 @@ def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
     ]
 
     def fmt(v: object) -> str:
+        if isinstance(v, tuple) and len(v) == 2 and all(isinstance(x, float) and x <= 1 for x in v):
+            return f"{v[0]:.2f}-{v[1]:.2f}"
         if isinstance(v, float):
             return f"{v:.3f}" if abs(v) < 10 else f"{v:.1f}"
         if isinstance(v, tuple):
@@ -175,6 +214,14 @@ def html_report(runs: list[GaitRun], rows: list[dict[str, object]]) -> str:
         "<tr>" + "".join(f"<td>{fmt(r[c_])}</td>" for c_ in cols) + "</tr>" for r in rows
     )
     figs = "".join(f"<h3>{html.escape(cap)}</h3>{img}" for cap, img in figures(runs))
+    if robust:
+        from naogait.report.robustness_figures import robustness_figure
+
+        text = html.escape(robustness_text(robust, rows))
+        figs = (
+            "<h3>Robustness: survival over perturbed trials and push limits "
+            f"(docs/robustness.md)</h3>{_img(robustness_figure(robust))}<p>{text}</p>" + figs
+        )
     params = "".join(
         f"<h3>{html.escape(g.name)}</h3><p>{html.escape(g.description)}</p><pre>"
         f"{html.escape(_params_text(g))}</pre>"

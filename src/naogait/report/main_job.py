@@ -2,37 +2,70 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from naogait.files import to_json, write_atomic
 from naogait.pipeline import GaitLike, GaitRun, run_many
 from naogait.report.compare import explanation, table
+from naogait.robustness.report import RobustnessReport, robustness
 from naogait.sim.config import SimConfig
 
 #: The gaits of the thesis's chapter 7, compared by default.
 DEFAULT_GAITS = ("aldebaran", "double-support", "optimized")
 
 
+#: Perturbed trials per gait in the main job (``naogait robustness`` defaults to 200).
+DEFAULT_TRIALS = 30
+
+
 @dataclass(frozen=True)
 class Comparison:
-    """The runs, the table (one row per gait) and the explanation of a comparison."""
+    """The runs, the table (one row per gait), the explanation and the robustness reports of
+    a comparison (empty when no trials were asked)."""
 
     runs: list[GaitRun]
     rows: list[dict[str, object]]
     explanation: str
+    robustness: list[RobustnessReport]
 
 
 def compare(
     gaits: Sequence[GaitLike] = DEFAULT_GAITS,
     cfg: SimConfig | None = None,
     threads: int = 2,
+    trials: int = DEFAULT_TRIALS,
+    pushes: bool = True,
+    seed: int = 0,
+    progress: Callable[[str], None] | None = None,
 ) -> Comparison:
-    """Simulate and compare gaits (thesis chapter 7)."""
+    """Simulate and compare gaits (thesis chapter 7), with ``trials`` perturbed trials and the
+    push limits of each (``trials = 0``: none)."""
     runs = run_many(list(gaits), cfg, threads)
     rows = table(runs, cfg)
-    return Comparison(runs, rows, explanation(rows))
+    reports: list[RobustnessReport] = []
+    if trials > 0:
+        for g, row in zip(runs, rows, strict=True):
+            rep = robustness(g.prepared, trials, seed, None, cfg, threads, pushes, progress)
+            reports.append(rep)
+            row |= robustness_columns(rep)
+    return Comparison(runs, rows, explanation(rows), reports)
+
+
+def robustness_columns(rep: RobustnessReport) -> dict[str, object]:
+    """The table's robustness columns of one gait."""
+    lo, hi = rep.survival_ci95
+    out: dict[str, object] = {
+        "survival_rate": rep.survival_rate,
+        "survival_ci95": (lo, hi),
+        "robustness_trials": rep.trials,
+    }
+    if rep.pushes is not None:
+        worst = rep.pushes.worst()
+        for d in ("forward", "backward", "left", "right"):
+            out[f"max_push_{d}_Ns"] = worst[d]
+    return out
 
 
 def write_comparison(c: Comparison, folder: str | Path) -> list[Path]:
@@ -42,6 +75,6 @@ def write_comparison(c: Comparison, folder: str | Path) -> list[Path]:
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
     return [
-        write_atomic(out / "index.html", html_report(c.runs, c.rows)),
+        write_atomic(out / "index.html", html_report(c.runs, c.rows, c.robustness)),
         write_atomic(out / "table.json", to_json({"rows": c.rows, "explanation": c.explanation})),
     ]

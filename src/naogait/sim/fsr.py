@@ -61,16 +61,20 @@ def rigid_plate(load: np.ndarray, cop: np.ndarray, side: c.Side) -> np.ndarray:
     [N] (M,) with its centre of pressure ``cop`` [m] (M, 2) in its sole frame."""
     maps, sizes = _MAPS[side]
     target = np.stack([load, load * cop[:, 0], load * cop[:, 1]], axis=1)  # (M, 3)
-    forces = np.einsum("sij,mj->msi", maps, target)  # (M, 15, 4)
-    pos = c.fsr_positions(side)
-    A = np.vstack([np.ones(4), pos[:, 0], pos[:, 1]])  # (3, 4)
-    residual = np.linalg.norm(np.einsum("ij,msj->msi", A, forces) - target[:, None], axis=2)
-    scale = np.maximum(load, 1e-9)[:, None]
-    feasible = (forces >= -1e-9 * scale[:, :, None]).all(axis=2)
-    # the feasible subset with the smallest residual, the larger subset on ties
-    score = np.where(feasible, residual / scale + 1e-12 * (4 - sizes), np.inf)
-    best = np.argmin(score, axis=1)
-    out = forces[np.arange(len(load)), best]
+    out = target @ maps[0].T  # the planar distribution over the four sensors
+    bad = np.flatnonzero((out < -1e-9 * np.maximum(load, 1e-9)[:, None]).any(axis=1))
+    if len(bad):  # a sensor would pull: the best non-negative subset
+        tb, lb = target[bad], load[bad]
+        n_sub = len(maps)
+        forces = (tb @ maps.reshape(n_sub * 4, 3).T).reshape(len(bad), n_sub, 4)
+        pos = c.fsr_positions(side)
+        A = np.vstack([np.ones(4), pos[:, 0], pos[:, 1]])  # (3, 4)
+        residual = np.linalg.norm(forces @ A.T - tb[:, None], axis=2)
+        scale = np.maximum(lb, 1e-9)[:, None]
+        feasible = (forces >= -1e-9 * scale[:, :, None]).all(axis=2)
+        # the feasible subset with the smallest residual, the larger subset on ties
+        score = np.where(feasible, residual / scale + 1e-12 * (4 - sizes), np.inf)
+        out[bad] = forces[np.arange(len(bad)), np.argmin(score, axis=1)]
     return np.where(load[:, None] > 0.0, np.maximum(out, 0.0), 0.0)
 
 

@@ -104,7 +104,7 @@ class SimResult:
 
 def _points(pos: np.ndarray, R: np.ndarray, local: np.ndarray, Rf: np.ndarray) -> np.ndarray:
     """Sole-frame points (K, 2) on the sole plane -> floor coordinates (M, K, 2)."""
-    pts = pos[:, None, :] + np.einsum("mij,kj->mki", R[:, :, :2], local)
+    pts = pos[:, None, :] + np.matmul(R[:, :, :2], local.T).transpose(0, 2, 1)
     return (pts @ Rf)[:, :, :2]
 
 
@@ -112,6 +112,77 @@ def _cop(forces: np.ndarray, points: np.ndarray, fallback: np.ndarray) -> np.nda
     total = forces.sum(axis=1, keepdims=True)
     cop = (forces[:, :, None] * points).sum(axis=1) / np.maximum(total, 1e-12)
     return np.where(total > 1e-9, cop, fallback)
+
+
+def record_samples(n_steps: int, n_settle: int, cfg: SimConfig) -> tuple[np.ndarray, np.ndarray]:
+    """Physics-step indices of the recorded samples (after the settling) and their times [s]."""
+    walk = np.arange(n_settle, n_steps, cfg.substeps)
+    return walk, (walk - n_settle + 1) * cfg.timestep
+
+
+@dataclass(frozen=True)
+class Contact:
+    """Per recorded sample: sole poses (M, 2, 3) and (M, 2, 4); the normal force at each sole
+    corner, FSR order (M, 8) [N]; each foot's CoP in floor coordinates (M, 2, 2) [m] and in
+    its sole frame (M, 2, 2); each foot's load (M, 2) [N]; the total contact ZMP (M, 2)."""
+
+    sole_pos: np.ndarray
+    sole_quat: np.ndarray
+    corner: np.ndarray
+    cop: np.ndarray
+    cop_local: np.ndarray
+    load: np.ndarray
+    zmp: np.ndarray
+
+
+def contact(sim: SimModel, s: np.ndarray, Rf: np.ndarray) -> Contact:
+    """The contact pressure of recorded sensor samples ``s`` (M, nsensordata) on a floor of
+    frame ``Rf`` (3, 3)."""
+    corner = np.concatenate([sim.sensor(s, n) for n in FSR_ORDER], axis=1)  # zone forces
+    pos_, quat_, cop, local_cop, load = [], [], [], [], []
+    sides: tuple[c.Side, c.Side] = ("left", "right")
+    for k, side in enumerate(sides):
+        pos = sim.sensor(s, f"{side[0]}_sole_pos")
+        quat = sim.sensor(s, f"{side[0]}_sole_quat")
+        pos_.append(pos)
+        quat_.append(quat)
+        local = c.sole_corners_fsr_order(side)
+        corners = _points(pos, quat_to_matrix(quat), local, Rf)
+        zone = corner[:, 4 * k : 4 * k + 4]
+        cop.append(_cop(zone, corners, corners.mean(axis=1)))
+        local_cop.append(_cop(zone, local[None], local.mean(axis=0)))
+        load.append(zone.sum(axis=1))
+    cop_a, load_a = np.stack(cop, axis=1), np.stack(load, axis=1)
+    return Contact(
+        np.stack(pos_, axis=1),
+        np.stack(quat_, axis=1),
+        corner,
+        cop_a,
+        np.stack(local_cop, axis=1),
+        load_a,
+        _cop(load_a, cop_a, cop_a.mean(axis=1)),
+    )
+
+
+def falls(
+    torso_pos: np.ndarray, R_torso: np.ndarray, state0: np.ndarray, cfg: SimConfig, Rf: np.ndarray
+) -> np.ndarray:
+    """(M,) bool: the torso tilts more than ``fall_tilt`` from the vertical, or its origin
+    is below ``fall_height`` of its starting height above the floor."""
+    z0 = float(state0[1 + 2])  # torso height at release
+    height = torso_pos @ Rf[:, 2] - np.asarray(state0[1:4]) @ Rf[:, 2] + z0
+    return (tilt(R_torso) > cfg.fall_tilt) | (height < cfg.fall_height * z0)
+
+
+def torso_path(
+    torso_pos: np.ndarray, R_torso: np.ndarray, state0: np.ndarray, Rf: np.ndarray, k_end: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """The torso's path in floor coordinates relative to its start (M, 2) [m], and its pose
+    at sample ``k_end`` relative to the start: (x, y, yaw) [m, m, rad]."""
+    start_xy = (np.asarray(state0[1:4]) @ Rf)[:2]
+    path = (torso_pos @ Rf)[:, :2] - start_xy
+    heading = yaw(R_torso) - float(yaw(quat_to_matrix(np.asarray(state0[4:8]))))
+    return path, np.array([*path[k_end], float(wrap_angle(heading[k_end]))])
 
 
 def build_result(
@@ -131,47 +202,30 @@ def build_result(
     m = sim.mj
     nq = m.nq
     sub = cfg.substeps
-    walk = np.arange(n_settle, len(states), sub)
-    t = (walk - n_settle + 1) * cfg.timestep
+    walk, t = record_samples(len(states), n_settle, cfg)
     s = sensors[walk]
-    corner = np.concatenate([sim.sensor(s, n) for n in FSR_ORDER], axis=1)  # zone forces
     torso_pos, torso_quat = sim.sensor(s, "torso_pos"), sim.sensor(s, "torso_quat")
     Rf = jt.floor.R_world_floor
-    cop, load, fsr_pts, sole_pos, sole_quat, raw, force, naoqi = [], [], [], [], [], [], [], []
+    ct = contact(sim, s, Rf)
+    raw, force, naoqi, fsr_pts = [], [], [], []
     sides: tuple[c.Side, c.Side] = ("left", "right")
     dt = sub * cfg.timestep
     for k, side in enumerate(sides):
-        pos = sim.sensor(s, f"{side[0]}_sole_pos")
-        quat = sim.sensor(s, f"{side[0]}_sole_quat")
-        sole_pos.append(pos)
-        sole_quat.append(quat)
-        R_sole = quat_to_matrix(quat)
-        local = c.sole_corners_fsr_order(side)
-        corners = _points(pos, R_sole, local, Rf)
-        centre = corners.mean(axis=1)
-        zone = corner[:, 4 * k : 4 * k + 4]
-        cop.append(_cop(zone, corners, centre))
-        foot_load = zone.sum(axis=1)
-        load.append(foot_load)
-        raw.append(rigid_plate(foot_load, _cop(zone, local[None], local.mean(axis=0)), side))
+        raw.append(rigid_plate(ct.load[:, k], ct.cop_local[:, k], side))
         force.append(-sim.sensor(s, f"{side[0]}_sole_force"))  # the sensor reads the foot's
         naoqi.append(naoqisim(force[-1], dt))  # force on its sole: the ground's is opposite
-        fsr_pts.append(_points(pos, R_sole, c.fsr_positions(side), Rf))
-    cop_a, load_a = np.stack(cop, axis=1), np.stack(load, axis=1)
-    zmp_contact = _cop(load_a, cop_a, cop_a.mean(axis=1))
+        R_sole = quat_to_matrix(ct.sole_quat[:, k])
+        fsr_pts.append(_points(ct.sole_pos[:, k], R_sole, c.fsr_positions(side), Rf))
     fsr_raw = np.concatenate(raw, axis=1)
     fsr = np.clip(fsr_raw, 0.0, cfg.fsr_max)
     points = np.concatenate(fsr_pts, axis=1)
-    zmp_fsr = _cop(fsr, points, cop_a.mean(axis=1))
+    fallback = ct.cop.mean(axis=1)
+    zmp_fsr = _cop(fsr, points, fallback)
     fsr_naoqisim = np.concatenate(naoqi, axis=1)
-    zmp_naoqisim = _cop(fsr_naoqisim, points, cop_a.mean(axis=1))
+    zmp_naoqisim = _cop(fsr_naoqisim, points, fallback)
     R = quat_to_matrix(torso_quat)
-    # the torso's tilt from the floor's normal (its upright on a planned slope is vertical:
-    # measured from the world vertical)
-    torso_tilt = tilt(R)
-    z0 = float(state0[1 + 2])  # torso height at release
-    height = torso_pos @ Rf[:, 2] - np.asarray(state0[1:4]) @ Rf[:, 2] + z0
-    fallen = (torso_tilt > cfg.fall_tilt) | (height < cfg.fall_height * z0)
+    torso_tilt = tilt(R)  # from the world vertical (the upright of a walk on a slope)
+    fallen = falls(torso_pos, R, state0, cfg, Rf)
     fell = bool(fallen.any())
     k_end = int(np.argmax(fallen)) if fell else len(t) - 1
     t_fall = float(t[k_end]) if fell else -1.0
@@ -179,10 +233,7 @@ def build_result(
     q[:, sim.moving] = states[walk][:, 1 + sim.qpos_idx[sim.moving]]
     for name, angle in sim.frozen:
         q[:, c.JOINT_INDEX[name]] = angle
-    start_xy = (np.asarray(state0[1:4]) @ Rf)[:2]
-    path = (torso_pos @ Rf)[:, :2] - start_xy
-    heading = yaw(R) - float(yaw(quat_to_matrix(np.asarray(state0[4:8]))))
-    final = np.array([*path[k_end], float(wrap_angle(heading[k_end]))])
+    path, final = torso_path(torso_pos, R, state0, Rf, k_end)
     duration = float(jt.t[-1] - jt.t[0])
     act = sim.actuated
     n_steps = len(states) - n_settle
@@ -201,9 +252,9 @@ def build_result(
         fsr=fsr,
         fsr_raw=fsr_raw,
         fsr_clipped=fsr_raw > cfg.fsr_max,
-        cop=cop_a,
-        load=load_a,
-        zmp_contact=zmp_contact,
+        cop=ct.cop,
+        load=ct.load,
+        zmp_contact=ct.zmp,
         zmp_fsr=zmp_fsr,
         foot_force=np.stack(force, axis=1),
         fsr_naoqisim=fsr_naoqisim,
@@ -211,8 +262,8 @@ def build_result(
         torso_pos=torso_pos,
         torso_quat=torso_quat,
         torso_tilt=torso_tilt,
-        sole_pos=np.stack(sole_pos, axis=1),
-        sole_quat=np.stack(sole_quat, axis=1),
+        sole_pos=ct.sole_pos,
+        sole_quat=ct.sole_quat,
         gyro=sim.sensor(s, "gyro"),
         q=q,
         fell=fell,
