@@ -63,14 +63,23 @@ def test_fk_json_and_degrees(capsys: pytest.CaptureFixture[str]) -> None:
     assert code == 0 and "T_torso_head" in out
 
 
-def test_stand_and_demo(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+def test_stand(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, _ = _run(capsys, "stand", "--duration", "1", "--json")
     assert code == 0 and json.loads(out)["fell"] is False
-    code, out, _ = _run(capsys, "demo", "--out", str(tmp_path))
+
+
+@pytest.mark.slow
+def test_demo(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    """The main job of ``make demo``: model files, checks, and the comparison with its
+    robustness trials."""
+    code, _out, _ = _run(capsys, "demo", "--out", str(tmp_path / "b"), "--report", str(tmp_path))
     assert code == 0
-    summary = json.loads((tmp_path / "summary.json").read_text())
+    summary = json.loads((tmp_path / "b" / "summary.json").read_text())
     assert summary["mdh_vs_mujoco_max_error"] < 1e-9
     assert summary["stand_5s"]["height_drift_m"] < 5e-3
+    table = json.loads((tmp_path / "table.json").read_text())
+    for row in table["rows"]:
+        assert 0.0 <= row["survival_rate"] <= 1.0 and row["max_push_forward_Ns"] > 0.0
 
 
 @pytest.mark.parametrize(

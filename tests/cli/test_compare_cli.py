@@ -11,7 +11,7 @@ from naogait.cli.main import main
 
 
 def test_compare_default_gaits(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
-    assert main(["compare", "--out", str(tmp_path), "--json"]) == 0
+    assert main(["compare", "--out", str(tmp_path), "--json", "--trials", "0"]) == 0
     info = json.loads(capsys.readouterr().out)
     rows = {r["gait"]: r for r in info["rows"]}
     assert set(rows) == {"aldebaran", "double-support", "optimized"}
@@ -54,7 +54,7 @@ def test_over_limit_names_the_saturating_motors() -> None:
 def test_compare_without_feedforward(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     """Pure PD servos sag: the simulated walks depart from their plan by tens of mm
     (measured 52-112 mm RMS) and the report says why the ordering is lost."""
-    argv = ["compare", "aldebaran", "double-support", "--no-feedforward", "--json"]
+    argv = ["compare", "aldebaran", "double-support", "--no-feedforward", "--json", "--trials", "0"]
     assert main([*argv, "--out", str(tmp_path)]) == 0
     info = json.loads(capsys.readouterr().out)
     assert all(r["feedforward"] is False for r in info["rows"])

@@ -103,7 +103,7 @@ VERBS: dict[str, Callable[[Path, Path], list[str]]] = {
     "zmp": lambda f, d: ["zmp", str(f), "--json"],
     "simulate": lambda f, d: ["simulate", str(f), "--json", "--out", str(d / "sim")],
     "export": lambda f, d: ["export", str(f), "--naoqi", str(d / "x"), "--no-sim-check"],
-    "compare": lambda f, d: ["compare", str(f), "--out", str(d / "rep"), "--json"],
+    "compare": lambda f, d: ["compare", str(f), "--out", str(d / "rep"), "--json", "--trials", "0"],
     "sim-config": lambda f, d: ["simulate", "aldebaran", "--sim-config", str(f), "--json"],
 }
 CSV_VERBS: dict[str, Callable[[Path, Path], list[str]]] = {

@@ -134,7 +134,11 @@ def test_random_bytes_as_gait_file(capsys: pytest.CaptureFixture[str], tmp_path:
     for verb in ("gait", "compare"):
         _fails(
             capsys,
-            [verb, str(f), *(["--out", str(tmp_path / "r")] * (verb == "compare"))],
+            [
+                verb,
+                str(f),
+                *(["--out", str(tmp_path / "r"), "--trials", "0"] * (verb == "compare")),
+            ],
             "not UTF-8",
         )
     assert not (tmp_path / "r").exists()

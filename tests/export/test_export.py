@@ -155,9 +155,9 @@ def _fuzz(n: int, seed: int) -> tuple[int, int]:
     return exported, refused
 
 
-def test_fuzz_export_300() -> None:
-    exported, refused = _fuzz(300, 1)
-    assert exported > 10 and refused > 10
+def test_fuzz_export_120() -> None:
+    exported, refused = _fuzz(120, 1)
+    assert exported > 4 and refused > 4
 
 
 @pytest.mark.slow

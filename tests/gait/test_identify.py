@@ -57,16 +57,37 @@ def _observed(p: GaitParams) -> ObservedPoses:
     )
 
 
-@settings(max_examples=8, deadline=None, phases=(Phase.explicit, Phase.reuse, Phase.generate))
-@given(gait_params())
-def test_round_trip_from_poses(p: GaitParams) -> None:
+def _round_trip_from_poses(p: GaitParams) -> None:
     p = p.replace(T_after=max(p.T_after, 0.05))
     result = identify_poses(_observed(p))
     assert_recovered(p, result.params)
     assert result.rms_position < 1e-5  # m
 
 
-@pytest.mark.parametrize("name", ["elementary", "aldebaran", "double-support"])
+_PHASES = (Phase.explicit, Phase.reuse, Phase.generate)
+
+
+@settings(max_examples=3, deadline=None, phases=_PHASES)
+@given(gait_params())
+def test_round_trip_from_poses(p: GaitParams) -> None:
+    _round_trip_from_poses(p)
+
+
+@pytest.mark.slow
+@settings(max_examples=30, deadline=None, phases=_PHASES)
+@given(gait_params())
+def test_round_trip_from_poses_many(p: GaitParams) -> None:
+    _round_trip_from_poses(p)
+
+
+@pytest.mark.parametrize(
+    "name",
+    [
+        "aldebaran",
+        pytest.param("elementary", marks=pytest.mark.slow),
+        pytest.param("double-support", marks=pytest.mark.slow),
+    ],
+)
 def test_round_trip_through_joints_and_csv(name: str, tmp_path: Path) -> None:
     """generate -> coupled IK -> CSV (as recorded from ALMemory) -> identify."""
     params = load(name).params

@@ -36,5 +36,6 @@ def robustness_figure(reports: list[RobustnessReport]) -> Figure:
             )
     ax.set_theta_zero_location("N")  # type: ignore[attr-defined]
     ax.set_title("largest survived push [N s] (0 deg = forward, left to the left)", fontsize=9)
-    ax.legend(fontsize=6, loc="lower left", bbox_to_anchor=(1.0, 0.0))
+    if any(r.pushes is not None for r in reports):
+        ax.legend(fontsize=6, loc="lower left", bbox_to_anchor=(1.0, 0.0))
     return fig
