@@ -4,7 +4,11 @@ The public API (``import naogait as ng``); SI units everywhere (m, kg, s, rad, N
 
 * gaits and plans: :func:`load` (a preset or a TOML file -> :class:`GaitSpec`),
   :class:`GaitParams`, :class:`FootstepPlan`, :class:`Footstep`, :class:`Floor`,
-  :func:`plan_from_params`, :func:`generate` (-> :class:`GaitTrajectory`);
+  :func:`plan_from_params`, :func:`generate` (-> :class:`GaitTrajectory`); planners
+  :func:`plan_to` / :func:`plan_velocity` within :class:`StepLimits` (:func:`check_plan`);
+* walking somewhere: :func:`walk` / :func:`walks` (:class:`WalkCommand` -> :class:`Walk`);
+* robustness: :func:`robustness` over :class:`Perturbations` (:func:`load_perturbations`)
+  -> :class:`RobustnessReport`;
 * the front end every verb uses: :func:`prepare` (load, sample, feasibility check, coupled IK
   -> :class:`Prepared`), :func:`run` / :func:`run_many` (simulated, with model dynamics and
   stability -> :class:`GaitRun`);
@@ -47,6 +51,8 @@ if TYPE_CHECKING:
     from naogait.gait.io import GaitSpec
     from naogait.gait.params import GaitParams, Staged
     from naogait.gait.plan import Footstep, FootstepPlan, plan_from_params
+    from naogait.gait.plan_check import StepLimits, check_plan
+    from naogait.gait.planners import plan_to, plan_velocity
     from naogait.gait.presets import PRESETS, load
     from naogait.gait.trajectory import GaitTrajectory, generate
     from naogait.kinematics.joints import JointTrajectory, gait_joints
@@ -54,11 +60,14 @@ if TYPE_CHECKING:
     from naogait.optimize.thesis_method import thesis_optimisation
     from naogait.pipeline import GaitRun, Prepared, prepare, run, run_many
     from naogait.report.main_job import compare, write_comparison
+    from naogait.robustness.perturbations import Perturbations, load_perturbations
+    from naogait.robustness.report import RobustnessReport, robustness
     from naogait.sim.config import SimConfig, load_sim_config
     from naogait.sim.playback import simulate, simulate_batch
     from naogait.sim.result import SimResult
     from naogait.stability.indices import StabilityReport
     from naogait.stability.sources import model_stability, sim_stability
+    from naogait.walk import Walk, WalkCommand, walk, walks
 
 #: Public name -> (module, attribute). Imported on first use, so that ``import naogait`` (and
 #: the console script's guard around it) does not load MuJoCo until it is needed.
@@ -78,28 +87,38 @@ _API = {
     "NaogaitError": ("naogait.errors", "NaogaitError"),
     "PRESETS": ("naogait.gait.presets", "PRESETS"),
     "ParameterError": ("naogait.errors", "ParameterError"),
+    "Perturbations": ("naogait.robustness.perturbations", "Perturbations"),
     "PlanError": ("naogait.errors", "PlanError"),
     "Prepared": ("naogait.pipeline", "Prepared"),
     "Recording": ("naogait.export.recordings", "Recording"),
     "RecordingError": ("naogait.errors", "RecordingError"),
+    "RobustnessReport": ("naogait.robustness.report", "RobustnessReport"),
     "ScriptParams": ("naogait.export.naoqi", "ScriptParams"),
     "SimConfig": ("naogait.sim.config", "SimConfig"),
     "SimResult": ("naogait.sim.result", "SimResult"),
     "StabilityReport": ("naogait.stability.indices", "StabilityReport"),
     "Staged": ("naogait.gait.params", "Staged"),
+    "StepLimits": ("naogait.gait.plan_check", "StepLimits"),
     "UnsafeTrajectoryError": ("naogait.errors", "UnsafeTrajectoryError"),
+    "Walk": ("naogait.walk", "Walk"),
+    "WalkCommand": ("naogait.walk", "WalkCommand"),
     "check_export": ("naogait.export.safety", "assess"),
+    "check_plan": ("naogait.gait.plan_check", "check_plan"),
     "compare": ("naogait.report.main_job", "compare"),
     "export_naoqi": ("naogait.export.naoqi", "export"),
     "gait_dynamics": ("naogait.dynamics.gait_dynamics", "gait_dynamics"),
     "gait_joints": ("naogait.kinematics.joints", "gait_joints"),
     "generate": ("naogait.gait.trajectory", "generate"),
     "load": ("naogait.gait.presets", "load"),
+    "load_perturbations": ("naogait.robustness.perturbations", "load_perturbations"),
     "load_sim_config": ("naogait.sim.config", "load_sim_config"),
     "model_stability": ("naogait.stability.sources", "model_stability"),
     "plan_from_params": ("naogait.gait.plan", "plan_from_params"),
+    "plan_to": ("naogait.gait.planners", "plan_to"),
+    "plan_velocity": ("naogait.gait.planners", "plan_velocity"),
     "prepare": ("naogait.pipeline", "prepare"),
     "read_recording": ("naogait.export.recordings", "read_recording"),
+    "robustness": ("naogait.robustness.report", "robustness"),
     "run": ("naogait.pipeline", "run"),
     "run_many": ("naogait.pipeline", "run_many"),
     "search": ("naogait.optimize.search", "search"),
@@ -107,6 +126,8 @@ _API = {
     "simulate": ("naogait.sim.playback", "simulate"),
     "simulate_batch": ("naogait.sim.playback", "simulate_batch"),
     "thesis_optimisation": ("naogait.optimize.thesis_method", "thesis_optimisation"),
+    "walk": ("naogait.walk", "walk"),
+    "walks": ("naogait.walk", "walks"),
     "write_comparison": ("naogait.report.main_job", "write_comparison"),
 }
 
@@ -126,29 +147,39 @@ __all__ = [
     "JointTrajectory",
     "NaogaitError",
     "ParameterError",
+    "Perturbations",
     "PlanError",
     "Prepared",
     "Recording",
     "RecordingError",
+    "RobustnessReport",
     "ScriptParams",
     "SimConfig",
     "SimResult",
     "StabilityReport",
     "Staged",
+    "StepLimits",
     "UnsafeTrajectoryError",
+    "Walk",
+    "WalkCommand",
     "__version__",
     "check_export",
+    "check_plan",
     "compare",
     "export_naoqi",
     "gait_dynamics",
     "gait_joints",
     "generate",
     "load",
+    "load_perturbations",
     "load_sim_config",
     "model_stability",
     "plan_from_params",
+    "plan_to",
+    "plan_velocity",
     "prepare",
     "read_recording",
+    "robustness",
     "run",
     "run_many",
     "search",
@@ -156,6 +187,8 @@ __all__ = [
     "simulate",
     "simulate_batch",
     "thesis_optimisation",
+    "walk",
+    "walks",
     "write_comparison",
 ]
 

@@ -145,14 +145,23 @@ class PlanError(NaogaitError, ValueError):
     ``quantity``, ``value`` and ``limit`` in the units named by ``unit``."""
 
     def __init__(
-        self, step: int, quantity: str, value: float, limit: float, unit: str, why: str = ""
+        self,
+        step: int,
+        quantity: str,
+        value: float,
+        limit: float,
+        unit: str,
+        why: str = "",
+        *,
+        below: bool = False,
     ) -> None:
         self.step, self.quantity = step, quantity
         self.value, self.limit, self.unit = float(value), float(limit), unit
         where = f"step {step}" if step else "plan"
         extra = f" ({why})" if why else ""
+        relation = "below its minimum" if below else "beyond its limit"
         super().__init__(
-            f"{where}: {quantity} {self.value:.4g} {unit} is beyond its limit "
+            f"{where}: {quantity} {self.value:.4g} {unit} is {relation} "
             f"{self.limit:.4g} {unit}{extra}"
         )
 

@@ -22,6 +22,7 @@ from naogait.gait import units as u
 from naogait.gait.io import GaitSpec, field_names
 from naogait.gait.params import GaitParams
 from naogait.gait.plan import FootstepPlan, plan_from_params
+from naogait.gait.plan_check import check_plan
 from naogait.gait.presets import load
 from naogait.gait.trajectory import DEFAULT_RATE, GaitTrajectory, generate
 from naogait.kinematics.joints import JointTrajectory, gait_joints
@@ -83,6 +84,7 @@ def prepare(
     :class:`~naogait.errors.InfeasibleGaitError` (the parameter to change, in the file's
     units) or :class:`~naogait.errors.PlanError` (the step)."""
     spec = resolve(gait, name)
+    check_plan(spec.plan)
     traj = generate(spec.plan, rate)
     try:
         feasibility.check(traj, spec.given or None, spec.explicit_plan)

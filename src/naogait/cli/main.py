@@ -26,6 +26,7 @@ from naogait.cli import (
     robustness_cmd,
     simulate_cmd,
     stand_cmd,
+    walk_cmd,
     zmp_cmd,
 )
 from naogait.cli.common import Interrupted, Parser, fail
@@ -43,6 +44,7 @@ VERBS = (
     identify_cmd,
     zmp_cmd,
     simulate_cmd,
+    walk_cmd,
     robustness_cmd,
     optimize_cmd,
     stand_cmd,

@@ -126,9 +126,9 @@ def params_from_dict(
             'base = "PRESET" (a preset or another gait file) to inherit the others',
         )
     if with_steps:  # the plan gives these; keep valid placeholders from the base or defaults
-        defaults = {f.name: f.default for f in fields(GaitParams)}
+        defaults = GaitParams()
         for key in PLAN_SUPERSEDED:
-            kwargs.setdefault(key, defaults[key])
+            kwargs.setdefault(key, getattr(defaults, key))
         kwargs["ns"] = max(2, len(data["steps"])) if isinstance(data["steps"], list) else 2
     try:
         return GaitParams(**kwargs)

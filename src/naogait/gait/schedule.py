@@ -71,6 +71,19 @@ class Schedule:
         return self.foot_to[:, 0]
 
 
+def _support_distance(stances: np.ndarray, swing: tuple[str, ...]) -> np.ndarray:
+    """Per step, the support foot's offset [m] to the left of the pelvis's path at mid-swing
+    (approximated by the mean of the stance midpoints before and after the step), in the
+    mean heading there: y_fini for a straight walk, more for a stance opened sideways."""
+    mid = stances[:, :, :2].mean(axis=1)  # (ns + 1, 2)
+    heading = stances[:, :, 2].mean(axis=1)
+    centre = 0.5 * (mid[:-1] + mid[1:])
+    psi = 0.5 * (heading[:-1] + heading[1:])
+    support = np.array([stances[k, 1 - SIDES.index(sw), :2] for k, sw in enumerate(swing)])
+    d = support - centre
+    return -np.sin(psi) * d[:, 0] + np.cos(psi) * d[:, 1]
+
+
 def build_schedule(plan: FootstepPlan | GaitParams) -> Schedule:
     """Step times, feet and sway knots of a plan (or of a gait's straight plan)."""
     if isinstance(plan, GaitParams):
@@ -89,12 +102,15 @@ def build_schedule(plan: FootstepPlan | GaitParams) -> Schedule:
     prints = [Footprint(s, *plan.initial(s)[:2], 0.0, plan.initial(s)[2]) for s in SIDES]
     for k, st in enumerate(plan.steps):
         prints.append(Footprint(st.side, st.x, st.y, float(t_end[k]), st.yaw))
-    # Lateral sway: toward the support foot, extreme at mid single support (docs/gait.md).
+    # Lateral sway: toward the support foot, extreme at mid single support (docs/gait.md),
+    # plus how much farther than y_fini the support foot is from the pelvis's path.
     extremes = sway_extremes(p.dy_p)
     support_sign = np.array([-1.0 if s == "left" else 1.0 for s in swing])  # +1: left support
     t_mid = 0.5 * (t_lift + t_end)
     duration = plan.duration
-    sway_y = np.concatenate([[0.0], support_sign * [extremes.at(s) for s in stage], [0.0]])
+    extra = support_sign * _support_distance(stances, swing) - p.y_fini
+    amplitude = np.array([extremes.at(s) for s in stage]) + extra
+    sway_y = np.concatenate([[0.0], support_sign * amplitude, [0.0]])
     sway_t = np.concatenate([[0.0], t_mid, [duration]])
     return Schedule(
         t_start=t_start,

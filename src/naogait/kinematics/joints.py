@@ -21,6 +21,7 @@ from typing import Final, Literal
 
 import numpy as np
 
+from naogait.errors import ParameterError
 from naogait.gait.floor import Floor
 from naogait.gait.trajectory import PHASES, GaitTrajectory
 from naogait.kinematics.coupled_ik import (
@@ -239,8 +240,6 @@ def gait_joints(
             base[c.JOINT_INDEX[name]] = 0.0
     q = legs_to_q(ik.q_left, ik.q_right, base)
     if not np.isfinite(arm_amplitude):
-        from naogait.errors import ParameterError
-
         raise ParameterError("arm_swing", arm_amplitude, "must be a finite angle")
     if arm_amplitude:
         sw = arm_swing(traj, arm_amplitude, base)

@@ -1,0 +1,167 @@
+"""``naogait walk``: plan a walk to a pose or from a velocity, simulate it, report the pose
+reached (docs/gait.md, "naogait walk")."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+from naogait.cli.common import (
+    UsageError,
+    add_sim_args,
+    add_threads,
+    finite_float,
+    output_dir,
+    parse_triple,
+    sim_config,
+    to_json,
+    write_dir,
+)
+from naogait.files import write_atomic
+from naogait.gait.floor import Floor
+
+
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = sub.add_parser(
+        "walk",
+        help="plan a walk to a pose or from a velocity, simulate it, report the pose reached",
+    )
+    goal = p.add_mutually_exclusive_group(required=True)
+    goal.add_argument(
+        "--to",
+        metavar="X,Y,YAW_DEG",
+        help="target torso pose relative to the start [m, m, deg], like NAOqi's moveTo",
+    )
+    goal.add_argument(
+        "--velocity",
+        metavar="VX,VY,OMEGA",
+        help="body velocity [m/s, m/s, deg/s] (with --duration)",
+    )
+    goal.add_argument(
+        "--suite",
+        action="store_true",
+        help="the measured walks of docs/gait.md (forward, backward, sideways, turns, arc, "
+        "diagonal, slopes), simulated in parallel",
+    )
+    p.add_argument(
+        "--duration", type=finite_float, metavar="S", help="walk time with --velocity [s]"
+    )
+    p.add_argument(
+        "--gait",
+        default="aldebaran",
+        help="gait whose body and timing the steps use (preset or .toml; default aldebaran)",
+    )
+    p.add_argument(
+        "--slope",
+        metavar="DEG[,DIR_DEG]",
+        help="floor slope [deg] and the direction of steepest ascent [deg] (0: uphill ahead)",
+    )
+    p.add_argument("--out", metavar="DIR", help="write plan.toml, walk.json and walk.png here")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_threads(p)
+    add_sim_args(p)
+    p.set_defaults(run=run_walk)
+
+
+def parse_slope(text: str) -> Floor:
+    """``DEG[,DIR_DEG]`` -> a :class:`Floor`."""
+    parts = text.split(",")
+    if len(parts) not in (1, 2):
+        raise UsageError(f"--slope expects DEG or DEG,DIR_DEG, got {text!r}")
+    try:
+        vals = [finite_float(x) for x in parts]
+    except argparse.ArgumentTypeError as exc:
+        raise UsageError(f"--slope: {exc}") from None
+    if vals[0] < 0:
+        raise UsageError("--slope: the slope is >= 0 deg; give the ascent's direction instead")
+    return Floor(math.radians(vals[0]), math.radians(vals[1] if len(vals) == 2 else 0.0))
+
+
+def run_walk(args: argparse.Namespace) -> int:
+    from naogait.gait.io import dump_gait
+    from naogait.walk import walk, walk_summary
+
+    if args.suite:
+        return _run_suite(args)
+    to = velocity = None
+    if args.to:
+        x, y, yaw = parse_triple(args.to, "--to")
+        to = (x, y, math.radians(yaw))
+    else:
+        if args.duration is None:
+            raise UsageError("walk: --velocity needs --duration S")
+        vx, vy, om = parse_triple(args.velocity, "--velocity")
+        velocity = (vx, vy, math.radians(om))
+    if args.to and args.duration is not None:
+        raise UsageError("walk: --duration goes with --velocity (a --to walk takes its own time)")
+    floor = parse_slope(args.slope) if args.slope else None
+    cfg = sim_config(args)
+    out = output_dir(args.out) if args.out else None
+    w = walk(args.gait, to, velocity, args.duration, floor, cfg)
+    info = walk_summary(w)
+    text = to_json(info)
+    if out is not None:
+        from naogait.report.figures import save
+        from naogait.report.walk_figures import walk_figure
+
+        plan = w.plan
+        toml = dump_gait(
+            plan.body, f"{w.run.name}", "footstep plan made by naogait walk", plan=plan
+        )
+        fig = walk_figure(w)
+        write_dir(out)
+        write_atomic(out / "plan.toml", toml)
+        write_atomic(out / "walk.json", text)
+        save(fig, out / "walk.png")
+    if args.json:
+        print(text)
+    else:
+        t, s = info["target"], info["sim_final"]
+        state = f"FELL at {w.run.sim.t_fall:.2f} s" if w.run.sim.fell else "no fall"
+        print(
+            f"{info['steps']} steps in {info['duration_s']} s; target ({t['x_m']}, {t['y_m']} m, "  # type: ignore[index]
+            f"{t['yaw_deg']} deg), reached ({s['x_m']}, {s['y_m']} m, {s['yaw_deg']} deg): "  # type: ignore[index]
+            f"{info['error_m'] * 100:.1f} cm and {info['error_deg']:.1f} deg off; {state}"  # type: ignore[operator]
+        )
+    return 0
+
+
+def _slug(name: str) -> str:
+    return "".join(ch if ch.isalnum() else "_" for ch in name).strip("_").replace("__", "_")
+
+
+def _run_suite(args: argparse.Namespace) -> int:
+    from naogait.walk import SUITE, walk_summary, walks
+
+    for flag in ("duration", "slope"):
+        if getattr(args, flag) is not None:
+            raise UsageError(f"walk: --{flag} does not go with --suite (each walk has its own)")
+    cfg = sim_config(args)
+    out = output_dir(args.out) if args.out else None
+    results = walks(list(SUITE.values()), args.gait, cfg, threads=args.threads)
+    info = {name: walk_summary(w) for name, w in zip(SUITE, results, strict=True)}
+    text = to_json(info)
+    if out is not None:
+        from naogait.report.figures import save
+        from naogait.report.walk_figures import walk_figure
+
+        figures = {f"{_slug(n)}.png": walk_figure(w) for n, w in zip(SUITE, results, strict=True)}
+        write_dir(out)
+        write_atomic(out / "suite.json", text)
+        for file, fig in figures.items():
+            save(fig, out / file)
+    if args.json:
+        print(text)
+        return 0
+    print(
+        f"{'walk':32s} {'fell':>5s} {'error':>8s} {'heading':>8s} {'steps':>5s} "
+        f"{'time':>6s} {'speed':>8s} {'dw* R/L':>12s}"
+    )
+    for name, s in info.items():
+        dw = s["delta_w_mm"]
+        print(
+            f"{name:32s} {'yes' if s['fell'] else 'no':>5s} {s['error_m'] * 100:6.1f}cm "  # type: ignore[operator]
+            f"{s['error_deg']:6.1f}° {s['steps']:5d} {s['duration_s']:5.1f}s "
+            f"{s['speed_m_s']:6.3f}m/s {dw['right']:5.1f}/{dw['left']:5.1f}mm"  # type: ignore[index]
+        )
+    return 0
