@@ -219,13 +219,20 @@ def test_ctrl_c_during_optimize_keeps_the_results(tmp_path: Path) -> None:
     assert (out / "results.jsonl").read_text().count("\n") >= 1
 
 
-def test_truncated_or_foreign_results_file_keeps_the_good_lines(tmp_path: Path) -> None:
+def _evaluation(objective: float, right: float, left: float) -> object:
+    from naogait.optimize.measure import Metrics
     from naogait.optimize.objective import Evaluation
+
+    m = Metrics(right, left, 0.07, 0.5, 30.0, False, -1.0, 0.0, True)
+    return Evaluation(objective, False, m)
+
+
+def test_truncated_or_foreign_results_file_keeps_the_good_lines(tmp_path: Path) -> None:
     from naogait.optimize.search import ResultsFile
 
     f = tmp_path / "results.jsonl"
     store = ResultsFile(f, ("dy_p",), "ctx")
-    store.add([40.0], Evaluation(42.0, 41.0, 43.0, False))
+    store.add([40.0], _evaluation(42.0, 41.0, 43.0))
     with f.open("a") as fh:
         fh.write('{"hello": 1}\n{"names": ["dy_p"], "context": "ctx", "x": [41.0], "obj')
     again = ResultsFile(f, ("dy_p",), "ctx")
@@ -382,13 +389,12 @@ def test_paraboloid_writes_the_better_of_the_fit_and_the_best_evaluated_point(
     capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch, tmp_path: Path
 ) -> None:
     import naogait.cli.optimize_cmd as cmd
-    from naogait.optimize.objective import Evaluation
     from naogait.optimize.paraboloid import ParaboloidFit
     from naogait.optimize.thesis_method import TABLE_7_2_POINTS, ThesisOptimisation
 
     base = load("double-support").params
     gaits = tuple(base.replace(dz_f=Staged.of(0.02 + 0.001 * k)) for k in range(7))
-    evals = tuple(Evaluation(40.0 - (k == 3) * 4.18, 40.0, 40.0, False) for k in range(7))
+    evals = tuple(_evaluation(40.0 - (k == 3) * 4.18, 40.0, 40.0) for k in range(7))
 
     def fake(*args: object, **kwargs: object) -> ThesisOptimisation:
         return ThesisOptimisation(
@@ -398,14 +404,14 @@ def test_paraboloid_writes_the_better_of_the_fit_and_the_best_evaluated_point(
             evals,
             ParaboloidFit((1.0, 41.0, 23.0), 1.0),
             base,
-            Evaluation(38.77, 38.0, 39.5, False),
+            _evaluation(38.77, 38.0, 39.5),
         )
 
     monkeypatch.setattr(cmd, "thesis_optimisation", fake)
     assert main(["optimize", "--out", str(tmp_path), "--json"]) == 0
     info = json.loads(capsys.readouterr().out)
-    assert info["fitted_optimum_objective_mm"] == 38.77
-    assert info["best_evaluated_objective_mm"] == pytest.approx(35.82)
+    assert info["fitted_optimum_loss"] == 38.77
+    assert info["best_evaluated_loss"] == pytest.approx(35.82)
     assert info["written"] == "best evaluated point"
     written = load(str(tmp_path / "best.toml")).params
     assert written.dz_f.cruise == pytest.approx(0.023, abs=1e-12)  # the fourth evaluated point

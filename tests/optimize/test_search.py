@@ -43,7 +43,7 @@ PURE_PD = SimConfig(feedforward=False)
 def test_optimize_and_sensitivity_cli(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     assert main(["optimize", "--out", str(tmp_path), "--json"]) == 0
     info = json.loads(capsys.readouterr().out)
-    assert len(info["objectives_mm"]) == 7 and len(info["b"]) == 3
+    assert len(info["losses"]) == 7 and len(info["b"]) == 3
     assert (tmp_path / "best.toml").exists()
     assert main(["gait", str(tmp_path / "best.toml"), "--json"]) == 0
     capsys.readouterr()

@@ -103,7 +103,8 @@ def warn(message: str) -> None:
 
 
 def add_sim_args(p: argparse.ArgumentParser) -> None:
-    """--sim-config FILE.toml and --no-feedforward: the simulation settings."""
+    """--sim-config FILE.toml, --no-feedforward, --closed-loop [--controller FILE.toml]: the
+    simulation settings."""
     p.add_argument(
         "--sim-config",
         metavar="TOML",
@@ -114,6 +115,16 @@ def add_sim_args(p: argparse.ArgumentParser) -> None:
         action="store_true",
         help="simulate with pure PD servos, without the torque feedforward (docs/simulation.md)",
     )
+    p.add_argument(
+        "--closed-loop",
+        action="store_true",
+        help="run the balance controller every 10 ms on the robot's sensors (docs/control.md)",
+    )
+    p.add_argument(
+        "--controller",
+        metavar="TOML",
+        help="the controller's gains, latency, noise and limits (with --closed-loop)",
+    )
 
 
 def sim_config(args: argparse.Namespace) -> SimConfig:
@@ -121,6 +132,13 @@ def sim_config(args: argparse.Namespace) -> SimConfig:
     cfg = load_sim_config(args.sim_config) if getattr(args, "sim_config", None) else SimConfig()
     if getattr(args, "no_feedforward", False):
         cfg = cfg.replace(feedforward=False)
+    closed, file = getattr(args, "closed_loop", False), getattr(args, "controller", None)
+    if file and not closed:
+        raise UsageError("--controller goes with --closed-loop")
+    if closed:
+        from naogait.control.config import ControllerConfig, load_controller
+
+        cfg = cfg.replace(controller=load_controller(file) if file else ControllerConfig())
     return cfg
 
 

@@ -6,7 +6,14 @@ import argparse
 import math
 import sys
 
-from naogait.cli.common import add_gait_arg, add_sim_args, finite_float, output_dir, sim_config
+from naogait.cli.common import (
+    UsageError,
+    add_gait_arg,
+    add_sim_args,
+    finite_float,
+    output_dir,
+    sim_config,
+)
 from naogait.export import safety
 from naogait.export.naoqi import SDKS, ScriptParams, export
 from naogait.gait.trajectory import DEFAULT_RATE
@@ -50,13 +57,21 @@ def run(args: argparse.Namespace) -> int:
     params = ScriptParams(args.ip, args.port, args.record_rate, args.transition)
     out = output_dir(args.naoqi, force=args.force, what="--naoqi")
     g = prepare(args.gait, args.rate, math.radians(args.arm_swing))
+    if args.closed_loop and args.csv:
+        raise UsageError("--csv is for the open-loop export")
     problems = safety.assess(g.joints, params.transition, not args.no_sim_check, sim_config(args))
     forced = safety.enforce(g.name, problems, args.force)
     for v in forced:
         print(f"naogait: forced past: {v}", file=sys.stderr)
-    written = export(
-        g.joints, out, args.sdk, params, joints_csv(g.joints) if args.csv else None, forced
-    )
+    cfg = sim_config(args)
+    if cfg.controller is not None:
+        from naogait.export.closed_loop import export_closed_loop
+
+        written = export_closed_loop(g.joints, out, args.sdk, params, cfg.controller, forced)
+    else:
+        written = export(
+            g.joints, out, args.sdk, params, joints_csv(g.joints) if args.csv else None, forced
+        )
     for f in written:
         print(f"wrote {f}")
     return 0

@@ -20,7 +20,9 @@ from naogait.cli.common import (
 from naogait.errors import ParameterError
 from naogait.files import write_atomic
 from naogait.gait.io import dump_gait
+from naogait.optimize.measure import TrialSet
 from naogait.optimize.objective import CANDIDATES, check_names
+from naogait.optimize.objectives import OBJECTIVES, objectives
 from naogait.optimize.search import DEFAULT_BOUNDS, search
 from naogait.optimize.sensitivity import sensitivity
 from naogait.optimize.thesis_method import thesis_optimisation
@@ -48,7 +50,19 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
         help="de: low:high per parameter in thesis units, comma-separated (e.g. 30:60,15:30)",
     )
     p.add_argument("--budget", type=int, default=None, help="simulated walks (de; default 30)")
-    p.add_argument("--seed", type=int, default=0, help="random seed (de)")
+    p.add_argument("--seed", type=int, default=0, help="random seed (de, and the trials' draws)")
+    p.add_argument(
+        "--objective",
+        default="delta_w",
+        help=f"what to minimise: {', '.join(OBJECTIVES)} (docs/optimization.md; robust and "
+        "survival simulate --trials perturbed draws per point, the same draws for every point)",
+    )
+    p.add_argument(
+        "--trials",
+        type=int,
+        default=None,
+        help="perturbed trials per point of a robust objective (default 8)",
+    )
     add_threads(p)
     p.add_argument("--out", default="optimize", help="output directory")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
@@ -88,6 +102,14 @@ def _bounds(text: str | None, names: tuple[str, ...]) -> list[tuple[float, float
 def run(args: argparse.Namespace) -> int:
     base = resolve(args.gait).params
     names = check_names(tuple(n.strip() for n in args.params.split(",") if n.strip()))
+    (objective,) = objectives([args.objective])
+    if args.trials is not None and not objective.needs_trials:
+        raise UsageError(f"--trials is for the robust objectives, not {objective.name}")
+    trials = (
+        TrialSet(8 if args.trials is None else args.trials, args.seed)
+        if objective.needs_trials
+        else None
+    )
     cfg = sim_config(args)
     out = output_dir(args.out)
     if args.method == "paraboloid":
@@ -98,7 +120,14 @@ def run(args: argparse.Namespace) -> int:
                 raise UsageError(
                     f"--{opt} is for --method de; the paraboloid uses Table 7.2's points"
                 )
-        res = thesis_optimisation(base, (names[0], names[1]), threads=args.threads, cfg=cfg)
+        res = thesis_optimisation(
+            base,
+            (names[0], names[1]),
+            threads=args.threads,
+            cfg=cfg,
+            objective=objective.name,
+            trials=trials,
+        )
         best_k = int(np.argmin([e.objective for e in res.evaluations]))
         fitted_better = res.optimum_evaluation.objective <= res.evaluations[best_k].objective
         best = res.optimum if fitted_better else res.gaits[best_k]
@@ -106,15 +135,17 @@ def run(args: argparse.Namespace) -> int:
         info: dict[str, object] = {
             "method": "paraboloid",
             "params": names,
+            "objective": objective.name,
+            "loss_unit": objective.unit,
             "points": res.points,
-            "objectives_mm": [e.objective for e in res.evaluations],
+            "losses": [e.objective for e in res.evaluations],
             "b": res.fit.b,
             "f_eps": res.fit.f_eps,
             "fitted_optimum": res.fit.optimum,
-            "fitted_optimum_objective_mm": res.optimum_evaluation.objective,
+            "fitted_optimum_loss": res.optimum_evaluation.objective,
             "fitted_optimum_fell": res.optimum_evaluation.fell,
             "best_evaluated_point": res.points[best_k],
-            "best_evaluated_objective_mm": res.evaluations[best_k].objective,
+            "best_evaluated_loss": res.evaluations[best_k].objective,
             "written": "fitted optimum" if fitted_better else "best evaluated point",
         }
     else:
@@ -123,7 +154,16 @@ def run(args: argparse.Namespace) -> int:
         write_dir(out)
         try:
             sr = search(
-                base, names, bounds, budget, args.threads, out / "results.jsonl", args.seed, cfg=cfg
+                base,
+                names,
+                bounds,
+                budget,
+                args.threads,
+                out / "results.jsonl",
+                args.seed,
+                cfg=cfg,
+                objective=objective.name,
+                trials=trials,
             )
         except KeyboardInterrupt:
             raise Interrupted(
@@ -134,8 +174,10 @@ def run(args: argparse.Namespace) -> int:
         info = {
             "method": "de",
             "params": names,
+            "objective": objective.name,
+            "loss_unit": objective.unit,
             "best_x": sr.best_x,
-            "best_objective_mm": sr.best.objective,
+            "best_loss": sr.best.objective,
             "simulated": sr.evaluations,
             "written": "best evaluated point",
         }
@@ -150,6 +192,7 @@ def run(args: argparse.Namespace) -> int:
         out / "best.toml",
         dump_gait(best, "optimized-search", f"{args.method} over {', '.join(names)}"),
     )
+    info["best_metrics"] = best_eval.metrics.as_dict()
     write_atomic(out / "result.json", to_json(info))
     if args.json:
         print(to_json(info))

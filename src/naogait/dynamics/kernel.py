@@ -34,7 +34,7 @@ def _mtv(out: np.ndarray, R: np.ndarray, v: np.ndarray) -> None:  # pragma: no c
         out[i] = R[0, i] * v[0] + R[1, i] * v[1] + R[2, i] * v[2]
 
 
-@njit(cache=True, fastmath=True)
+@njit(cache=True, fastmath=True, nogil=True)
 def rnea(  # pragma: no cover - compiled
     trees_parent: np.ndarray,
     trees_joint: np.ndarray,

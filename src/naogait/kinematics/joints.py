@@ -105,6 +105,8 @@ class JointTrajectory:
         T_world_support: planned world pose of the support sole per sample (N, 4, 4); None:
             unknown (the support sole is taken as the world frame, a flat floor).
         T_world_torso: planned world pose of the torso (N, 4, 4), or None.
+        trajectory: the planned walk the angles were solved for (its phases, footprints,
+            schedule: what a closed-loop controller follows), or None.
     """
 
     t: np.ndarray
@@ -117,6 +119,7 @@ class JointTrajectory:
     floor: Floor = field(default_factory=Floor)
     T_world_support: np.ndarray | None = None
     T_world_torso: np.ndarray | None = None
+    trajectory: GaitTrajectory | None = None
 
     @property
     def ik_error(self) -> np.ndarray:
@@ -262,4 +265,5 @@ def gait_joints(
         traj.floor,
         T_support,
         traj.T_world_torso,
+        traj,
     )

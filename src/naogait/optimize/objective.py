@@ -1,9 +1,10 @@
 """Simulated stability of gait parameter sets, in parallel batches (the optimiser's objective).
 
-A walk's objective is the thesis's delta_w* (7.4) of its simulated contact ZMP, averaged over
-the two feet, in millimetres. A walk that falls, or cannot be generated, is charged a penalty
-of 1000 mm plus 100 mm per second of walk it did not complete, so that it always ranks below
-every walk that stays up.
+By default a walk's objective is the thesis's delta_w* (7.4) of its simulated contact ZMP,
+averaged over the two feet, in millimetres; ``robust`` averages it over fixed perturbed trials
+(:mod:`naogait.optimize.objectives` lists every objective). A walk that falls is charged a
+penalty of 1000 mm plus 100 mm per second of walk it did not complete, one that cannot be
+generated 2000 mm, so that they always rank below every walk that stays up.
 """
 
 from __future__ import annotations
@@ -11,15 +12,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, fields
 
-from naogait.errors import NaogaitError, ParameterError
+from naogait.errors import ParameterError
 from naogait.gait import units as u
 from naogait.gait.params import GaitParams, Staged, with_cruise
-from naogait.pipeline import Prepared, prepare
+from naogait.optimize.measure import PENALTY_MM, Metrics, TrialSet, measure
+from naogait.optimize.objectives import OBJECTIVES, Objective, objectives
 from naogait.sim.config import SimConfig
-from naogait.sim.playback import simulate_batch
-from naogait.stability.sources import sim_stability
 
-PENALTY_MM = 1000.0
+__all__ = ["CANDIDATES", "OBJECTIVES", "PENALTY_MM", "TUNABLE", "Evaluation", "score"]
 
 #: The chapter-7 candidate variables (thesis 7.1.2) [mm or deg, as in the thesis's tables].
 CANDIDATES = ("dy_p", "dz_p", "dy_f", "dz_f", "dlambda_p")
@@ -59,37 +59,45 @@ def with_variable(p: GaitParams, name: str, value: float) -> GaitParams:
 
 @dataclass(frozen=True)
 class Evaluation:
-    """Objective [mm], delta_w* per foot [mm], whether the walk fell, a note on failures."""
+    """One point's ``objective`` (the loss minimised, :mod:`naogait.optimize.objectives`; for
+    the default ``delta_w`` the mean delta_w* [mm]), whether the walk ``fell``, a ``note`` on
+    failures, and every measurement (``metrics``)."""
 
     objective: float
-    delta_w_right: float
-    delta_w_left: float
     fell: bool
+    metrics: Metrics
     note: str = ""
+
+    @property
+    def delta_w_right(self) -> float:
+        """delta_w* of the right foot [mm]."""
+        return self.metrics.delta_w_right_mm
+
+    @property
+    def delta_w_left(self) -> float:
+        """delta_w* of the left foot [mm]."""
+        return self.metrics.delta_w_left_mm
+
+
+def evaluation(m: Metrics, objective: Objective) -> Evaluation:
+    """The evaluation of measured metrics under one objective."""
+    note = m.note or (f"fell at {m.t_fall_s:.2f} s" if m.fell else "")
+    return Evaluation(objective.loss(m), m.fell or bool(m.note), m, note)
 
 
 def score(
-    params: Sequence[GaitParams], threads: int = 2, cfg: SimConfig | None = None
+    params: Sequence[GaitParams],
+    threads: int = 2,
+    cfg: SimConfig | None = None,
+    objective: str = "delta_w",
+    trials: TrialSet | None = None,
 ) -> list[Evaluation]:
-    """Simulate the gaits in parallel batches and score them (see the module docstring)."""
-    out: list[Evaluation | None] = [None] * len(params)
-    jobs: list[Prepared] = []
-    idx: list[int] = []
-    for k, p in enumerate(params):
-        try:
-            jobs.append(prepare(p))
-            idx.append(k)
-        except NaogaitError as exc:
-            out[k] = Evaluation(PENALTY_MM * 2, 0.0, 0.0, True, str(exc))
-    results = simulate_batch([j.joints for j in jobs], cfg, threads=threads) if jobs else []
-    for k, g, r in zip(idx, jobs, results, strict=True):
-        rep = sim_stability(r, g.trajectory)
-        right, left = rep.delta_w["right"] * 1e3, rep.delta_w["left"] * 1e3
-        if r.fell:
-            lost = g.spec.plan.duration - r.t_fall
-            out[k] = Evaluation(
-                PENALTY_MM + 100.0 * lost, right, left, True, f"fell at {r.t_fall:.2f} s"
-            )
-        else:
-            out[k] = Evaluation(0.5 * (right + left), right, left, False)
-    return [e for e in out if e is not None]
+    """Simulate the gaits in parallel batches and score them under ``objective`` (perturbed
+    ``trials`` for the objectives that need them, :data:`OBJECTIVES`)."""
+    (obj,) = objectives([objective])
+    if obj.needs_trials and trials is None:
+        trials = TrialSet()
+    return [
+        evaluation(m, obj)
+        for m in measure(params, cfg, threads, trials if obj.needs_trials else None)
+    ]

@@ -21,7 +21,9 @@ from scipy.optimize import differential_evolution
 
 from naogait.errors import ParameterError
 from naogait.gait.params import GaitParams
+from naogait.optimize.measure import TrialSet, metrics_from_dict
 from naogait.optimize.objective import Evaluation, check_names, score, with_variable
+from naogait.optimize.objectives import objectives
 from naogait.sim.config import SimConfig
 from naogait.sim.model import sim_model
 from naogait.version import __version__
@@ -57,7 +59,8 @@ def context_of(base: GaitParams, cfg: SimConfig | None, extra: str = "") -> str:
 
 
 class ResultsFile:
-    """JSON lines ``{"x": [...], "objective": ..., ...}``; a cache keyed by the rounded point.
+    """JSON lines ``{"x": [...], "objective": ..., "metrics": {...}, ...}``; a cache keyed by
+    the rounded point.
 
     Records of other variables or of another ``context`` (:func:`context_of`) are kept in the
     file but not reused. Lines that cannot be read (a truncated last line after a full disk,
@@ -80,9 +83,8 @@ class ResultsFile:
                     x = [float(v) for v in rec["x"]]
                     e = Evaluation(
                         float(rec["objective"]),
-                        float(rec["delta_w_right"]),
-                        float(rec["delta_w_left"]),
                         bool(rec["fell"]),
+                        metrics_from_dict(rec["metrics"]),
                         str(rec.get("note", "")),
                     )
                 except (ValueError, KeyError, TypeError):
@@ -108,10 +110,9 @@ class ResultsFile:
                             "context": self.context,
                             "x": [float(v) for v in x],
                             "objective": e.objective,
-                            "delta_w_right": e.delta_w_right,
-                            "delta_w_left": e.delta_w_left,
                             "fell": e.fell,
                             "note": e.note,
+                            "metrics": e.metrics.as_dict(),
                         }
                     )
                     + "\n"
@@ -136,10 +137,13 @@ def search(
     seed: int = 0,
     progress: Callable[[str], None] | None = None,
     cfg: SimConfig | None = None,
+    objective: str = "delta_w",
+    trials: TrialSet | None = None,
 ) -> SearchResult:
     """Differential evolution over ``names`` within ``bounds`` (thesis units) using at most
     ``budget`` simulated walks (populations of up to 5 x dims, each simulated as one batch,
-    with ``cfg``)."""
+    with ``cfg``), minimising ``objective`` (:mod:`naogait.optimize.objectives`; the
+    perturbed ``trials`` of a robust objective are the same for every point)."""
     check_names(names)
     if len(bounds) != len(names):
         raise ParameterError(
@@ -148,11 +152,17 @@ def search(
     for n, (lo, hi) in zip(names, bounds, strict=True):
         if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
             raise ParameterError(f"bounds[{n}]", (lo, hi), "needs finite low < high")
-    if budget < 4:
-        raise ParameterError("budget", budget, "must be at least 4 simulated walks")
+    if budget < 5:
+        raise ParameterError(
+            "budget", budget, "must be at least 5 simulated walks (SciPy's smallest population)"
+        )
     if budget > 1_000_000:
         raise ParameterError("budget", budget, "must be at most 1000000 simulated walks")
-    store = ResultsFile(results, names, context_of(base, cfg))
+    (obj,) = objectives([objective])
+    if obj.needs_trials and trials is None:
+        trials = TrialSet(seed=seed)
+    extra = f"{objective}|{trials!r}" if obj.needs_trials else objective
+    store = ResultsFile(results, names, context_of(base, cfg, extra))
     log = progress or (lambda msg: print(msg, file=sys.stderr))
     if store.skipped:
         log(f"skipped {store.skipped} unreadable line(s) of {results}")
@@ -161,17 +171,21 @@ def search(
     def batch(X: np.ndarray) -> np.ndarray:
         X = np.atleast_2d(X.T)  # (S, dims)
         todo = [k for k, x in enumerate(X) if store.key(x) not in store.cache]
-        evals = score([gait_at(base, names, X[k]) for k in todo], threads, cfg) if todo else []
+        gaits = [gait_at(base, names, X[k]) for k in todo]
+        evals = score(gaits, threads, cfg, objective, trials) if todo else []
         for k, e in zip(todo, evals, strict=True):
             store.add(X[k], e)
         count[0] += len(todo)
         f = np.array([store.cache[store.key(x)].objective for x in X])
-        log(f"[{count[0]:4d}/{budget}] simulated; best in this batch {f.min():.2f} mm")
+        log(
+            f"[{count[0]:4d}/{budget}] simulated; best {objective} loss in this batch {f.min():.4g}"
+        )
         return f
 
     dims = len(names)
-    popsize = max(1, min(5, budget // dims))  # population = popsize x dims <= budget
-    maxiter = max(0, budget // (popsize * dims) - 1)
+    popsize = max(1, min(5, budget // dims))
+    members = max(5, popsize * dims)  # SciPy's population: at least 5 members, <= budget
+    maxiter = max(0, budget // members - 1)
     differential_evolution(
         batch,
         list(bounds),

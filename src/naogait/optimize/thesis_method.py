@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from naogait.gait.params import GaitParams
+from naogait.optimize.measure import TrialSet
 from naogait.optimize.objective import Evaluation, score, with_variable
 from naogait.optimize.paraboloid import TABLE_7_2, ParaboloidFit, fit
 from naogait.sim.config import SimConfig
@@ -36,15 +37,24 @@ def thesis_optimisation(
     points: np.ndarray = TABLE_7_2_POINTS,
     threads: int = 2,
     cfg: SimConfig | None = None,
+    objective: str = "delta_w",
+    trials: TrialSet | None = None,
 ) -> ThesisOptimisation:
     """Run the method of chapter 7 around ``base`` (default W1 = dy_p, W2 = dz_f), simulating
-    with ``cfg`` (default :class:`SimConfig`)."""
+    with ``cfg`` (default :class:`SimConfig`), minimising ``objective`` (the thesis's
+    ``delta_w`` by default; ``trials`` are the fixed draws of a robust objective)."""
     gaits = [with_variable(with_variable(base, names[0], w1), names[1], w2) for w1, w2 in points]
-    evals = score(gaits, threads, cfg)
+    evals = score(gaits, threads, cfg, objective, trials)
     F = np.array([e.objective for e in evals])
     fitted = fit(points, F)
     w1, w2 = fitted.optimum
     best = with_variable(with_variable(base, names[0], w1), names[1], w2)
     return ThesisOptimisation(
-        names, points, tuple(gaits), tuple(evals), fitted, best, score([best], threads, cfg)[0]
+        names,
+        points,
+        tuple(gaits),
+        tuple(evals),
+        fitted,
+        best,
+        score([best], threads, cfg, objective, trials)[0],
     )

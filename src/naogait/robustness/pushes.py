@@ -11,13 +11,16 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Final
 
 import numpy as np
 
+from naogait.control.references import references
 from naogait.gait.trajectory import GaitTrajectory
 from naogait.kinematics.joints import JointTrajectory
+from naogait.sim.closed_loop import run_closed_loop
 from naogait.sim.config import SimConfig
 from naogait.sim.controls import controls, initial_state, playback_model
 from naogait.sim.playback import pad_controls, run_rollout
@@ -143,6 +146,29 @@ def push_limits(
         Rf = traj.floor.R_world_floor
         return [not falls(torso_pos[b], R[b], state0, cfg, Rf).any() for b in range(len(batch))]
 
-    lo = bisect_limits([(ph, d) for ph in PHASES for d in DIRECTIONS], survive, progress)
+    def survive_closed(batch: list[tuple[tuple[str, str], float]]) -> list[bool]:
+        # the controller has a state: each push trial runs the walk from its start
+        assert cfg.controller is not None
+        ctl = cfg.controller
+        refs = references(traj, jt)
+
+        def one(item: tuple[tuple[str, str], float]) -> bool:
+            (ph, d), impulse = item
+            k = start[ph][0]
+            i = int(np.clip(np.searchsorted(traj.t, times[ph]), 0, len(traj.t) - 1))
+            a = traj.pelvis.yaw[i] + DIRECTIONS[d]
+            ctrl = u.ctrl[: k + n_rec].copy()
+            ctrl[k : k + n_push, px] += impulse / PUSH_DURATION * math.cos(a)
+            ctrl[k : k + n_push, py] += impulse / PUSH_DURATION * math.sin(a)
+            run = run_closed_loop(
+                sim.mj, sim, cfg, ctl, refs, ctrl, u.n_settle, state0, stop_on_fall=True
+            )
+            return not run.stopped
+
+        with ThreadPoolExecutor(max_workers=threads) as pool:
+            return list(pool.map(one, batch))
+
+    test = survive if cfg.controller is None else survive_closed
+    lo = bisect_limits([(ph, d) for ph in PHASES for d in DIRECTIONS], test, progress)
     limits = {ph: {d: round(lo[(ph, d)], 3) for d in DIRECTIONS} for ph in PHASES}
     return PushLimits(limits, times)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import copy
 import math
+import threading
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -20,9 +21,13 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from naogait.control.config import ControllerConfig
+from naogait.control.core import CYCLE
+from naogait.control.references import references
 from naogait.gait.trajectory import GaitTrajectory
 from naogait.kinematics.joints import JointTrajectory
 from naogait.robustness.perturbations import Draw, Perturbations, draw
+from naogait.sim.closed_loop import run_closed_loop
 from naogait.sim.config import SimConfig
 from naogait.sim.controls import Controls, controls, floor_quat, frozen_joints, initial_state
 from naogait.sim.model import SimModel, sim_model
@@ -279,6 +284,10 @@ def run_trials(
     dl = list(draws) if draws is not None else [draw(p, seed, k, nbody, duration) for k in trials]
     ids_all = list(trials) if draws is None else list(range(len(dl)))
     out: list[TrialOutcome] = []
+    if cfg.controller is not None:
+        return _closed_loop_trials(
+            jt, traj, base, cfg, p, u, state0, dl, ids_all, seed, threads, progress, horizon
+        )
     with ThreadPoolExecutor(max_workers=threads) as pool:
 
         def build(d: Draw) -> tuple[mujoco.MjModel, np.ndarray]:
@@ -303,3 +312,66 @@ def run_trials(
             if progress:
                 progress(len(out), len(dl))
     return out
+
+
+def trial_controller(ctl: ControllerConfig, d: Draw, p: Perturbations) -> ControllerConfig:
+    """The controller of a trial: its latency is the trial's draw, rounded to the cycle, when
+    the latency family is on (the controller's own latency otherwise)."""
+    if not p.latency.enabled:
+        return ctl
+    return ctl.replace(latency=round(d.latency / CYCLE) * CYCLE)
+
+
+def _closed_loop_trials(
+    jt: JointTrajectory,
+    traj: GaitTrajectory,
+    base: SimModel,
+    cfg: SimConfig,
+    p: Perturbations,
+    u: Controls,
+    state0: np.ndarray,
+    draws: list[Draw],
+    ids: list[int],
+    seed: int,
+    threads: int,
+    progress: Callable[[int, int], None] | None,
+    horizon: float | None,
+) -> list[TrialOutcome]:
+    """Trials with the balance controller: each trial alone on a worker thread, stopped
+    once it has fallen; noise from ``rng([seed, trial, 1])``."""
+    assert cfg.controller is not None
+    ctl = cfg.controller
+    refs = references(traj, jt)
+    start_xy = traj.schedule.stances[0, :, :2].mean(axis=0)
+    hfield = base.mj.nhfield > 0
+    done = [0]
+    lock = threading.Lock()
+
+    def one(i: int) -> TrialOutcome:
+        d = draws[i]
+        model = trial_model(base, d, terrain(base, d, start_xy) if hfield else None)
+        ctrl = trial_controls(u, base, d, cfg, p)
+        if horizon is not None:
+            ctrl = ctrl[: u.n_settle + max(1, round(horizon / cfg.timestep))]
+        noise_seed = int(np.random.default_rng([int(seed), int(ids[i]), 1]).integers(2**31))
+        run = run_closed_loop(
+            model,
+            base,
+            cfg,
+            trial_controller(ctl, d, p),
+            refs,
+            ctrl,
+            u.n_settle,
+            state0,
+            noise_seed,
+            stop_on_fall=True,
+        )
+        res = outcome(ids[i], base, traj, cfg, run.sensors, u.n_settle, state0)
+        with lock:
+            done[0] += 1
+            if progress and (done[0] % CHUNK == 0 or done[0] == len(draws)):
+                progress(done[0], len(draws))
+        return res
+
+    with ThreadPoolExecutor(max_workers=threads) as pool:
+        return list(pool.map(one, range(len(draws))))

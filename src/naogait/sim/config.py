@@ -15,6 +15,7 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
+from naogait.control.config import ControllerConfig
 from naogait.errors import ParameterError
 from naogait.files import read_toml, strict_keys
 from naogait.model import constants as c
@@ -41,6 +42,8 @@ class SimConfig:
             angle (rigid, as infinitely stiff servos would hold them; their torque and current
             are the feedforward's); a quarter less work per physics step.
         motors: the motors' electrical model for current estimates.
+        controller: the balance controller's settings for a closed-loop playback
+            (:mod:`naogait.sim.closed_loop`); None: open loop, the planned joints replayed.
     """
 
     timestep: float = 0.002
@@ -54,6 +57,7 @@ class SimConfig:
     feedforward: bool = True
     freeze_still_joints: bool = True
     motors: MotorParams = field(default_factory=MotorParams)
+    controller: ControllerConfig | None = None
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -61,7 +65,7 @@ class SimConfig:
             if f.name in ("feedforward", "freeze_still_joints"):
                 if not isinstance(v, bool):
                     raise ParameterError(f.name, v, "must be true or false")
-            elif f.name not in ("servo", "motors"):
+            elif f.name not in ("servo", "motors", "controller"):
                 if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
                     raise ParameterError(f.name, v, "must be a finite number")
         if not (0.0 < self.timestep <= 0.002):
@@ -84,6 +88,15 @@ class SimConfig:
             raise ParameterError("servo", self.servo, "must be a ServoParams")
         if not isinstance(self.motors, MotorParams):
             raise ParameterError("motors", self.motors, "must be a MotorParams")
+        if self.controller is not None and not isinstance(self.controller, ControllerConfig):
+            raise ParameterError("controller", self.controller, "must be a ControllerConfig")
+        if (
+            self.controller is not None
+            and abs(self.timestep * round(0.01 / self.timestep) - 0.01) > 1e-12
+        ):
+            raise ParameterError(
+                "timestep", self.timestep, "must divide the 10 ms control cycle in closed loop"
+            )
 
     @property
     def substeps(self) -> int:

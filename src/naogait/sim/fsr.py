@@ -22,6 +22,7 @@ from itertools import combinations
 from typing import Final
 
 import numpy as np
+from numba import njit
 
 from naogait.model import constants as c
 
@@ -54,6 +55,9 @@ def _subset_maps(side: c.Side) -> tuple[np.ndarray, np.ndarray]:
 
 
 _MAPS: Final = {side: _subset_maps(side) for side in ("left", "right")}
+_POSITIONS: Final = {
+    side: np.ascontiguousarray(c.fsr_positions(side)) for side in ("left", "right")
+}
 
 
 def rigid_plate(load: np.ndarray, cop: np.ndarray, side: c.Side) -> np.ndarray:
@@ -72,10 +76,56 @@ def rigid_plate(load: np.ndarray, cop: np.ndarray, side: c.Side) -> np.ndarray:
         residual = np.linalg.norm(forces @ A.T - tb[:, None], axis=2)
         scale = np.maximum(lb, 1e-9)[:, None]
         feasible = (forces >= -1e-9 * scale[:, :, None]).all(axis=2)
-        # the feasible subset with the smallest residual, the larger subset on ties
-        score = np.where(feasible, residual / scale + 1e-12 * (4 - sizes), np.inf)
+        # the feasible subset with the smallest residual (to 1e-9 of the load: exact fits
+        # tie), the larger subset on ties, then the first in order
+        score = np.where(feasible, np.round(residual / scale, 9) + 1e-12 * (4 - sizes), np.inf)
         out[bad] = forces[np.arange(len(bad)), np.argmin(score, axis=1)]
     return np.where(load[:, None] > 0.0, np.maximum(out, 0.0), 0.0)
+
+
+@njit(cache=True, nogil=True)  # type: ignore[untyped-decorator]
+def _rigid_plate_one(
+    load: float, cx: float, cy: float, maps: np.ndarray, sizes: np.ndarray, pos: np.ndarray
+) -> np.ndarray:  # pragma: no cover - compiled; tested equal to rigid_plate
+    out = np.zeros(4)
+    if load <= 0.0:
+        return out
+    t0, t1, t2 = load, load * cx, load * cy
+    best = np.inf
+    for s in range(maps.shape[0]):
+        f = maps[s, :, 0] * t0 + maps[s, :, 1] * t1 + maps[s, :, 2] * t2
+        if s == 0:
+            if (f >= -1e-9 * max(load, 1e-9)).all():
+                return np.maximum(f, 0.0)
+            continue
+        if not (f >= -1e-9 * max(load, 1e-9)).all():
+            continue
+        r0 = f.sum() - t0
+        r1 = (f * pos[:, 0]).sum() - t1
+        r2 = (f * pos[:, 1]).sum() - t2
+        residual = np.sqrt(r0 * r0 + r1 * r1 + r2 * r2) / max(load, 1e-9)
+        score = np.round(residual, 9) + 1e-12 * (4 - sizes[s])
+        if score < best:
+            best = score
+            out = f.copy()
+    return np.maximum(out, 0.0)
+
+
+def plate_maps(side: c.Side) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The subset maps, subset sizes and FSR positions of one foot's rigid-plate model (the
+    arguments of the compiled single-sample model)."""
+    maps, sizes = _MAPS[side]
+    return maps, sizes, _POSITIONS[side]
+
+
+def rigid_plate_one(load: float, cop: tuple[float, float], side: c.Side) -> np.ndarray:
+    """:func:`rigid_plate` of one sample: the four FSR forces [N] (4,) of a foot carrying
+    ``load`` [N] with its centre of pressure ``cop`` (x, y) [m] in its sole frame (compiled,
+    for the closed loop's 10 ms ticks)."""
+    maps, sizes = _MAPS[side]
+    return _rigid_plate_one(
+        float(load), float(cop[0]), float(cop[1]), maps, sizes, _POSITIONS[side]
+    )
 
 
 def low_pass(x: np.ndarray, dt: float, time_constant: float) -> np.ndarray:

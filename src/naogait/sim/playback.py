@@ -13,6 +13,7 @@
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
 
@@ -20,11 +21,14 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
+from naogait.control.core import References
+from naogait.control.references import references
 from naogait.errors import ParameterError
 from naogait.kinematics.joints import JointTrajectory
+from naogait.sim.closed_loop import run_closed_loop
 from naogait.sim.config import SimConfig
-from naogait.sim.controls import Controls, controls, floor_quat, frozen_joints, initial_state
-from naogait.sim.model import SimModel, sim_model
+from naogait.sim.controls import controls, floor_quat, frozen_joints, initial_state
+from naogait.sim.model import sim_model
 from naogait.sim.result import SimResult, build_result
 
 #: Largest number of threads a batch uses.
@@ -58,59 +62,54 @@ def run_rollout(
     return states, sensors
 
 
+def walk_references(jt: JointTrajectory) -> References:
+    """The closed-loop references of a planned walk (not of recorded angles)."""
+    if jt.trajectory is None:
+        raise ParameterError(
+            "--closed-loop", "recorded angles", "needs a planned walk (a gait or plan file)"
+        )
+    return references(jt.trajectory, jt)
+
+
 def simulate_batch(
     trajectories: Sequence[JointTrajectory], cfg: SimConfig | None = None, threads: int = 1
 ) -> list[SimResult]:
-    """Simulate several joint trajectories, ``threads`` at a time (MuJoCo's threaded rollout;
-    trajectories played on different models, e.g. with different still arms, run as separate
-    rollouts). Results are bit-identical to simulating each trajectory alone."""
+    """Simulate several joint trajectories, ``threads`` at a time. Each worker thread plays
+    one walk from start to end (controls with the servo feedforward, ``mujoco.rollout`` on
+    its own ``MjData``, post-processing), so that the Python work of one walk overlaps the
+    physics of the others (MuJoCo, numpy and the Newton-Euler kernel release the GIL).
+    Trajectories played on different models (other still arms, another floor) get theirs.
+    Results are bit-identical to simulating each trajectory alone, whatever ``threads``."""
     cfg = cfg or SimConfig()
     check_threads(threads)
-    groups: dict[tuple[object, ...], list[int]] = {}
-    for k, jt in enumerate(trajectories):
-        groups.setdefault((frozen_joints(jt, cfg), floor_quat(jt)), []).append(k)
-    results: dict[int, SimResult] = {}
-    for (frozen, quat), members in groups.items():
-        sim = sim_model(cfg.servo, cfg.timestep, frozen, quat)  # type: ignore[arg-type]
-        jts = [trajectories[k] for k in members]
-        ctrls = [controls(jt, sim, cfg) for jt in jts]
-        states0 = np.stack([initial_state(jt, sim) for jt in jts])
-        states, sensors = run_rollout(
-            sim.mj, states0, pad_controls([u.ctrl for u in ctrls]), threads
-        )
-        results |= dict(
-            zip(
-                members,
-                post_process(jts, sim, cfg, states, sensors, states0, ctrls, threads),
-                strict=True,
+    keys = [(frozen_joints(jt, cfg), floor_quat(jt)) for jt in trajectories]
+    models = {
+        key: sim_model(cfg.servo, cfg.timestep, key[0], key[1]) for key in dict.fromkeys(keys)
+    }
+    local = threading.local()
+
+    def one(k: int) -> SimResult:
+        sim = models[keys[k]]
+        datas: dict[int, mujoco.MjData] = local.__dict__.setdefault("datas", {})
+        data = datas.get(id(sim.mj))
+        if data is None:
+            data = datas[id(sim.mj)] = mujoco.MjData(sim.mj)
+        jt = trajectories[k]
+        u = controls(jt, sim, cfg)
+        state0 = initial_state(jt, sim)
+        if cfg.controller is not None:
+            run = run_closed_loop(
+                sim.mj, sim, cfg, cfg.controller, walk_references(jt), u.ctrl, u.n_settle, state0
             )
-        )
-    return [results[k] for k in range(len(trajectories))]
+            states, sensors = run.states[None], run.sensors[None]
+        else:
+            states, sensors = rollout.rollout(sim.mj, [data], state0[None], u.ctrl[None])
+        return build_result(jt, sim, cfg, states[0], sensors[0], u.n_settle, state0, u.motor_ff)
 
-
-def post_process(
-    jts: Sequence[JointTrajectory],
-    sim: SimModel,
-    cfg: SimConfig,
-    states: np.ndarray,
-    sensors: np.ndarray,
-    states0: np.ndarray,
-    ctrls: Sequence[Controls],
-    threads: int,
-) -> list[SimResult]:
-    """:func:`build_result` of every walk of a rollout, on ``threads`` threads."""
-
-    def one(i: int) -> SimResult:
-        u = ctrls[i]
-        n = len(u.ctrl)
-        return build_result(
-            jts[i], sim, cfg, states[i, :n], sensors[i, :n], u.n_settle, states0[i], u.motor_ff
-        )
-
-    if threads <= 1 or len(jts) == 1:
-        return [one(i) for i in range(len(jts))]
-    with ThreadPoolExecutor(max_workers=threads) as pool:
-        return list(pool.map(one, range(len(jts))))
+    if threads <= 1 or len(trajectories) <= 1:
+        return [one(k) for k in range(len(trajectories))]
+    with ThreadPoolExecutor(max_workers=min(threads, len(trajectories))) as pool:
+        return list(pool.map(one, range(len(trajectories))))
 
 
 def simulate(jt: JointTrajectory, cfg: SimConfig | None = None) -> SimResult:

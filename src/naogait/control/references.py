@@ -1,0 +1,47 @@
+"""The plan's references for the controller, one per 10 ms tick of the plan's clock.
+
+From a prepared walk: the support phase of each tick, the planned centre of pressure of the
+support foot in its sole frame (the model's per-foot ZMP, :mod:`naogait.dynamics.gait_dynamics`;
+in double support the left foot's), and each step's lift-off and landing ticks.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from naogait.control.core import CYCLE, DOUBLE, LEFT, RIGHT, References
+from naogait.dynamics.gait_dynamics import gait_dynamics
+from naogait.errors import ParameterError
+from naogait.gait.trajectory import PHASES, GaitTrajectory
+from naogait.kinematics.joints import JointTrajectory
+
+_CODES = {PHASES.index("double"): DOUBLE, PHASES.index("left"): LEFT, PHASES.index("right"): RIGHT}
+
+
+def references(traj: GaitTrajectory, jt: JointTrajectory) -> References:
+    """The references of a walk sampled every 10 ms (the default 100 Hz)."""
+    dt = np.diff(traj.t)
+    if len(dt) and not np.allclose(dt[: len(dt) - 1], CYCLE, rtol=0, atol=1e-9):
+        raise ParameterError(
+            "rate", 1.0 / float(dt[0]), "closed-loop walks are sampled at the 100 Hz motion cycle"
+        )
+    d = gait_dynamics(traj, jt)
+    left = traj.phase != PHASES.index("right")  # double support: the left foot's frame
+    T = np.where(left[:, None, None], traj.T_world_sole("left"), traj.T_world_sole("right"))
+    Rf = traj.floor.R_world_floor
+    zmp_floor = np.where(left[:, None], d.foot_zmp[:, 0], d.foot_zmp[:, 1])  # floor coords
+    p_world = np.c_[zmp_floor, np.zeros(len(zmp_floor))] @ Rf.T
+    rel = np.einsum("nji,nj->ni", T[:, :3, :3], p_world - T[:, :3, 3])
+    s = traj.schedule
+    t0 = float(traj.t[0])
+    return References(
+        [_CODES[int(p)] for p in traj.phase],
+        rel[:, 0].tolist(),
+        rel[:, 1].tolist(),
+        [round((t - t0) / CYCLE) for t in s.t_lift],
+        [round((t - t0) / CYCLE) for t in s.t_end],
+        [0 if sw == "left" else 1 for sw in s.swing],
+    )
+
+
+__all__ = ["references"]
