@@ -68,7 +68,8 @@ def main() -> None:
 
     t_raw = best(raw_trials, 2)
     print(
-        f"naogait run_trials:            {t_ours:6.1f} s  ({n / t_ours:5.1f} trials/s; goal <= 30 s)"
+        f"naogait run_trials:            {t_ours:6.1f} s  "
+        f"({n / t_ours:5.1f} trials/s; goal <= 30 s)"
     )
     print(f"raw rollout, same models/ctrl: {t_raw:6.1f} s  ({n / t_raw:5.1f} trials/s)")
     print(f"  naogait / raw throughput: {t_raw / t_ours:.2f} (goal >= 0.85)")
@@ -80,7 +81,8 @@ def main() -> None:
     t_batch = best(lambda: simulate_batch([jt] * 8, cfg, threads=2), 3)
     t_raw8 = best(lambda: run_rollout(sim.mj, np.tile(s0, (8, 1)), np.stack([u.ctrl] * 8), 2), 3)
     print(
-        f"simulate_batch, 8 walks, 2 threads: {8 / t_batch:5.2f} walks/s; raw rollout {8 / t_raw8:5.2f}"
+        f"simulate_batch, 8 walks, 2 threads: {8 / t_batch:5.2f} walks/s; "
+        f"raw rollout {8 / t_raw8:5.2f}"
     )
     print(f"  naogait / raw throughput: {t_raw8 / t_batch:.2f} (goal >= 0.85)")
     data = [mujoco.MjData(sim.mj)]

@@ -92,7 +92,7 @@ def test_demo(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
         (["export", "aldebaran", "--naoqi", "x", "--transition", "0"], "--transition"),
         (["analyze", "/no/rec.csv"], "recording /no/rec.csv: does not exist"),
         (["currents", "/no/log.csv"], "recording /no/log.csv: does not exist"),
-        (["optimize", "--method", "de", "--params", "T2"], "--bounds is needed for T2"),
+        (["optimize", "--method", "de", "--params", "x_pini"], "has no default bounds"),
         (["optimize", "--method", "de", "--params", "dy_p", "--bounds", "3"], "low:high"),
         (["identify", "/no/joints.csv"], "does not exist"),
     ],

@@ -51,6 +51,7 @@ def test_over_limit_names_the_saturating_motors() -> None:
     assert over_limit(gait_joints(generate(load("aldebaran").params))) == []
 
 
+@pytest.mark.slow
 def test_compare_without_feedforward(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     """Pure PD servos sag: the simulated walks depart from their plan by tens of mm
     (measured 52-112 mm RMS) and the report says why the ordering is lost."""

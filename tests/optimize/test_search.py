@@ -40,6 +40,7 @@ def quiet(_: str) -> None:
 PURE_PD = SimConfig(feedforward=False)
 
 
+@pytest.mark.slow
 def test_optimize_and_sensitivity_cli(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     assert main(["optimize", "--out", str(tmp_path), "--json"]) == 0
     info = json.loads(capsys.readouterr().out)

@@ -20,11 +20,14 @@ from naogait.cli.common import (
 from naogait.errors import ParameterError
 from naogait.files import write_atomic
 from naogait.gait.io import dump_gait
+from naogait.optimize.executors import BACKENDS
 from naogait.optimize.measure import TrialSet
-from naogait.optimize.objective import CANDIDATES, check_names
+from naogait.optimize.objective import check_names
 from naogait.optimize.objectives import OBJECTIVES, objectives
-from naogait.optimize.search import DEFAULT_BOUNDS, search
+from naogait.optimize.pareto import METHODS
+from naogait.optimize.search import search
 from naogait.optimize.sensitivity import sensitivity
+from naogait.optimize.space import DEFAULT_BOUNDS, SPEED_SEARCH, bounds_for
 from naogait.optimize.thesis_method import thesis_optimisation
 from naogait.pipeline import resolve
 
@@ -34,15 +37,17 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.add_argument("--gait", default="double-support", help="base gait (preset or .toml)")
     p.add_argument(
         "--method",
-        choices=("paraboloid", "de"),
+        choices=("paraboloid", "de", *METHODS),
         default="paraboloid",
-        help="paraboloid: the thesis's 7-point fit; de: differential evolution",
+        help="paraboloid: the thesis's 7-point fit; de: differential evolution; nsga2, tpe, "
+        "cmaes: optuna's samplers (multi-objective and constrained, docs/optimization.md)",
     )
     p.add_argument(
         "--params",
-        default="dy_p,dz_f",
-        help="comma-separated gait parameters (paraboloid: two; default the chapter-7 W1, W2);"
-        f" default bounds exist for {', '.join(CANDIDATES)}",
+        default=None,
+        help="comma-separated gait parameters (paraboloid: two, default the chapter-7 W1, W2 "
+        f"= dy_p,dz_f; nsga2/tpe/cmaes default {','.join(SPEED_SEARCH)}); default bounds "
+        f"exist for {', '.join(DEFAULT_BOUNDS)}",
     )
     p.add_argument(
         "--bounds",
@@ -53,10 +58,26 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p.add_argument("--seed", type=int, default=0, help="random seed (de, and the trials' draws)")
     p.add_argument(
         "--objective",
-        default="delta_w",
-        help=f"what to minimise: {', '.join(OBJECTIVES)} (docs/optimization.md; robust and "
-        "survival simulate --trials perturbed draws per point, the same draws for every point)",
+        default=None,
+        help=f"what to optimise, comma-separated for nsga2/tpe: {', '.join(OBJECTIVES)} "
+        "(default delta_w; nsga2/tpe: speed,delta_w,cost_of_transport); robust and survival "
+        "simulate --trials perturbed draws per point, the same draws for every point",
     )
+    p.add_argument(
+        "--constraint",
+        action="append",
+        default=[],
+        metavar="NAME>=X",
+        help="nsga2/tpe/cmaes: a bound on an objective's value, e.g. survival>=0.8 (repeatable)",
+    )
+    p.add_argument("--batch", type=int, default=None, help="nsga2/tpe/cmaes: walks per batch (16)")
+    p.add_argument(
+        "--backend",
+        choices=BACKENDS,
+        default="local",
+        help="where the walks run: local threads, or a Ray cluster (naogait[ray])",
+    )
+    p.add_argument("--address", default=None, help="--backend ray: the cluster (default: local)")
     p.add_argument(
         "--trials",
         type=int,
@@ -80,10 +101,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
 
 def _bounds(text: str | None, names: tuple[str, ...]) -> list[tuple[float, float]]:
     if not text:
-        missing = [n for n in names if n not in DEFAULT_BOUNDS]
-        if missing:
-            raise UsageError(f"--bounds is needed for {', '.join(missing)} (no default bounds)")
-        return [DEFAULT_BOUNDS[n] for n in names]
+        return bounds_for(names)
     out = []
     for item in text.split(","):
         lo, sep, hi = item.partition(":")
@@ -94,15 +112,28 @@ def _bounds(text: str | None, names: tuple[str, ...]) -> list[tuple[float, float
         if not sep:
             raise UsageError(f"--bounds expects low:high pairs, got {item!r}")
         out.append(pair)
-    if len(out) != len(names):
-        raise UsageError(f"--bounds has {len(out)} pairs for {len(names)} parameters")
-    return out
+    return bounds_for(names, out)
+
+
+def _names(text: str) -> tuple[str, ...]:
+    return check_names(tuple(n.strip() for n in text.split(",") if n.strip()))
 
 
 def run(args: argparse.Namespace) -> int:
     base = resolve(args.gait).params
-    names = check_names(tuple(n.strip() for n in args.params.split(",") if n.strip()))
-    (objective,) = objectives([args.objective])
+    if args.method in METHODS:
+        from naogait.cli.pareto_cmd import run_pareto
+
+        return run_pareto(args, base)
+    for opt in ("constraint", "batch", "address"):
+        if getattr(args, opt):
+            raise UsageError(f"--{opt} is for --method nsga2, tpe or cmaes")
+    if args.backend != "local":
+        raise UsageError("--backend is for --method nsga2, tpe or cmaes")
+    names = _names(args.params or "dy_p,dz_f")
+    if args.objective and "," in args.objective:
+        raise UsageError(f"--method {args.method} optimises one objective; use nsga2 for several")
+    (objective,) = objectives([args.objective or "delta_w"])
     if args.trials is not None and not objective.needs_trials:
         raise UsageError(f"--trials is for the robust objectives, not {objective.name}")
     trials = (

@@ -47,11 +47,15 @@ def check_names(names: Sequence[str]) -> tuple[str, ...]:
 def with_variable(p: GaitParams, name: str, value: float) -> GaitParams:
     """Set a parameter, given in thesis units (mm, deg, s). A staged parameter gets ``value``
     as its cruise value and keeps the proportion of its start/stop values
-    (:func:`naogait.gait.params.with_cruise`)."""
+    (:func:`naogait.gait.params.with_cruise`); ``T2`` (the step time) scales ``T1`` and ``T3``
+    with it, so that the start and stop steps keep their proportion to the cruise."""
     if name not in TUNABLE:
         raise ParameterError("params", name, f"valid parameters: {', '.join(TUNABLE)}")
     si = u.from_units(name, value, "thesis")
     old = getattr(p, name)
+    if name == "T2" and old > 0.0:
+        k = si / old
+        return p.replace(T1=p.T1 * k, T2=si, T3=p.T3 * k)
     if not isinstance(old, Staged):
         return p.replace(**{name: si})
     return p.replace(**{name: with_cruise(name, old, si)})

@@ -24,18 +24,10 @@ from naogait.gait.params import GaitParams
 from naogait.optimize.measure import TrialSet, metrics_from_dict
 from naogait.optimize.objective import Evaluation, check_names, score, with_variable
 from naogait.optimize.objectives import objectives
+from naogait.optimize.space import bounds_for
 from naogait.sim.config import SimConfig
 from naogait.sim.model import sim_model
 from naogait.version import __version__
-
-#: Default bounds of the chapter-7 variables [mm or deg]; other parameters need --bounds.
-DEFAULT_BOUNDS = {
-    "dy_p": (30.0, 60.0),
-    "dz_p": (-3.0, 3.0),
-    "dy_f": (0.0, 8.0),
-    "dz_f": (15.0, 30.0),
-    "dlambda_p": (-4.0, 4.0),
-}
 
 
 @dataclass(frozen=True)
@@ -145,13 +137,7 @@ def search(
     with ``cfg``), minimising ``objective`` (:mod:`naogait.optimize.objectives`; the
     perturbed ``trials`` of a robust objective are the same for every point)."""
     check_names(names)
-    if len(bounds) != len(names):
-        raise ParameterError(
-            "bounds", list(bounds), f"needs one (low, high) per parameter ({len(names)})"
-        )
-    for n, (lo, hi) in zip(names, bounds, strict=True):
-        if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
-            raise ParameterError(f"bounds[{n}]", (lo, hi), "needs finite low < high")
+    bounds = bounds_for(names, bounds)
     if budget < 5:
         raise ParameterError(
             "budget", budget, "must be at least 5 simulated walks (SciPy's smallest population)"
