@@ -1,13 +1,15 @@
 # naogait: the two commands a new user needs.
 #   make demo   create .venv if missing, install naogait, run the main job
 #   make test   the same install, then ruff (lint + format), mypy and the whole pytest suite
+#               (installs Debian's chromium for the replay's browser test when it is missing)
 PYTHON ?= python3
 VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 OUT    ?= build
+SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: demo test install lint typecheck pytest clean
+.PHONY: demo test install lint typecheck pytest browser clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -30,9 +32,15 @@ lint: install
 typecheck: install
 	$(BIN)/mypy
 
-pytest: install
+# the 3D replay is tested in a real browser (tests/report/test_replay_browser.py)
+browser:
+	@command -v chromium >/dev/null 2>&1 || command -v chromium-browser >/dev/null 2>&1 || \
+	  { echo "installing Debian's chromium for the browser test"; \
+	    $(SUDO) apt-get update -qq && $(SUDO) apt-get install -y -qq chromium >/dev/null; }
+
+pytest: install browser
 	$(BIN)/python -m pytest -q -n 2
-	$(BIN)/python -m pytest -q -n 2 -m slow
+	NAOGAIT_BROWSER=required $(BIN)/python -m pytest -q -n 2 -m slow
 
 test: lint typecheck pytest
 

@@ -18,6 +18,12 @@ The public API (``import naogait as ng``); SI units everywhere (m, kg, s, rad, N
   :func:`sim_stability` (delta_k*, delta_w*), :func:`thesis_optimisation` and :func:`search`
   (optimisation), :func:`export_naoqi` with :func:`check_export` (the real robot),
   :func:`compare` (the main job);
+* closed loop: :class:`ControllerConfig` (``SimConfig(controller=...)``);
+* LIPM preview control: :func:`lipm_walk` (:class:`LipmParams` -> :class:`LipmWalk`);
+* multi-objective search: :func:`pareto_search` over :data:`OBJECTIVES` (-> :class:`ParetoResult`),
+  :func:`measure` (-> :class:`Metrics`, with a :class:`TrialSet`), :func:`executor`
+  (local threads or Ray);
+* the 3D replay: :func:`replay_data`, :func:`replay_page`;
 * errors: :class:`NaogaitError` and its subclasses in :mod:`naogait.errors`.
 
 Subpackages mirror the pipeline: ``model`` (robot data, MDH kinematics, MJCF/URDF), ``gait``,
@@ -32,6 +38,7 @@ from typing import TYPE_CHECKING, Any
 from naogait.version import __version__
 
 if TYPE_CHECKING:
+    from naogait.control.config import ControllerConfig
     from naogait.dynamics.gait_dynamics import GaitDynamics, gait_dynamics
     from naogait.errors import (
         GaitFileError,
@@ -49,6 +56,7 @@ if TYPE_CHECKING:
     from naogait.export.safety import assess as check_export
     from naogait.gait.floor import Floor
     from naogait.gait.io import GaitSpec
+    from naogait.gait.lipm_params import LipmParams
     from naogait.gait.params import GaitParams, Staged
     from naogait.gait.plan import Footstep, FootstepPlan, plan_from_params
     from naogait.gait.plan_check import StepLimits, check_plan
@@ -56,10 +64,17 @@ if TYPE_CHECKING:
     from naogait.gait.presets import PRESETS, load
     from naogait.gait.trajectory import GaitTrajectory, generate
     from naogait.kinematics.joints import JointTrajectory, gait_joints
+    from naogait.lipm.generator import LipmWalk, lipm_walk
+    from naogait.optimize.executors import executor
+    from naogait.optimize.measure import Metrics, TrialSet, measure
+    from naogait.optimize.objectives import OBJECTIVES
+    from naogait.optimize.pareto import ParetoResult, pareto_search
     from naogait.optimize.search import search
     from naogait.optimize.thesis_method import thesis_optimisation
     from naogait.pipeline import GaitRun, Prepared, prepare, run, run_many
     from naogait.report.main_job import compare, write_comparison
+    from naogait.report.replay import replay_data
+    from naogait.report.replay_html import replay_page
     from naogait.robustness.perturbations import Perturbations, load_perturbations
     from naogait.robustness.report import RobustnessReport, robustness
     from naogait.sim.config import SimConfig, load_sim_config
@@ -129,10 +144,25 @@ _API = {
     "walk": ("naogait.walk", "walk"),
     "walks": ("naogait.walk", "walks"),
     "write_comparison": ("naogait.report.main_job", "write_comparison"),
+    "ControllerConfig": ("naogait.control.config", "ControllerConfig"),
+    "LipmParams": ("naogait.gait.lipm_params", "LipmParams"),
+    "LipmWalk": ("naogait.lipm.generator", "LipmWalk"),
+    "lipm_walk": ("naogait.lipm.generator", "lipm_walk"),
+    "Metrics": ("naogait.optimize.measure", "Metrics"),
+    "TrialSet": ("naogait.optimize.measure", "TrialSet"),
+    "measure": ("naogait.optimize.measure", "measure"),
+    "OBJECTIVES": ("naogait.optimize.objectives", "OBJECTIVES"),
+    "pareto_search": ("naogait.optimize.pareto", "pareto_search"),
+    "ParetoResult": ("naogait.optimize.pareto", "ParetoResult"),
+    "executor": ("naogait.optimize.executors", "executor"),
+    "replay_data": ("naogait.report.replay", "replay_data"),
+    "replay_page": ("naogait.report.replay_html", "replay_page"),
 }
 
 __all__ = [
+    "OBJECTIVES",
     "PRESETS",
+    "ControllerConfig",
     "Floor",
     "Footstep",
     "FootstepPlan",
@@ -145,8 +175,12 @@ __all__ = [
     "InfeasibleGaitError",
     "JointLimitError",
     "JointTrajectory",
+    "LipmParams",
+    "LipmWalk",
+    "Metrics",
     "NaogaitError",
     "ParameterError",
+    "ParetoResult",
     "Perturbations",
     "PlanError",
     "Prepared",
@@ -159,6 +193,7 @@ __all__ = [
     "StabilityReport",
     "Staged",
     "StepLimits",
+    "TrialSet",
     "UnsafeTrajectoryError",
     "Walk",
     "WalkCommand",
@@ -166,19 +201,25 @@ __all__ = [
     "check_export",
     "check_plan",
     "compare",
+    "executor",
     "export_naoqi",
     "gait_dynamics",
     "gait_joints",
     "generate",
+    "lipm_walk",
     "load",
     "load_perturbations",
     "load_sim_config",
+    "measure",
     "model_stability",
+    "pareto_search",
     "plan_from_params",
     "plan_to",
     "plan_velocity",
     "prepare",
     "read_recording",
+    "replay_data",
+    "replay_page",
     "robustness",
     "run",
     "run_many",

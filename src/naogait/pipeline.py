@@ -1,7 +1,8 @@
 """The front end every verb, the report, the optimiser and the robustness trials share.
 
 ``prepare(gait)``: load (a preset, a gait or plan file, :class:`GaitParams` or a
-:class:`FootstepPlan`), sample, check feasibility, solve the coupled IK ->
+:class:`FootstepPlan`), sample with the gait's generator (cycloidal, or LIPM preview control:
+:mod:`naogait.lipm`), check feasibility, solve the coupled IK ->
 :class:`Prepared` (spec, trajectory, joints). Always feasibility-checked.
 
 ``run(gait, cfg)`` / ``run_many(gaits, cfg, threads)``: prepared gaits simulated (in
@@ -85,7 +86,12 @@ def prepare(
     units) or :class:`~naogait.errors.PlanError` (the step)."""
     spec = resolve(gait, name)
     check_plan(spec.plan)
-    traj = generate(spec.plan, rate)
+    if spec.generator == "lipm":
+        from naogait.lipm.generator import lipm_walk
+
+        traj = lipm_walk(spec.plan, spec.lipm, rate).trajectory
+    else:
+        traj = generate(spec.plan, rate)
     try:
         feasibility.check(traj, spec.given or None, spec.explicit_plan)
     except InfeasibleGaitError as exc:

@@ -8,6 +8,7 @@ heading along x.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -129,10 +130,16 @@ def walks(
     threads: int = 2,
 ) -> list[Walk]:
     """Plan every command, then generate, solve and simulate them (``threads`` in parallel)."""
-    name = resolve(base).name
+    spec = resolve(base)
     planned = [c.plan(base, limits) for c in commands]
     geometries = [check_plan(p, limits) for p, _ in planned]
-    runs = run_many([resolve(p, f"{name} walk") for p, _ in planned], cfg, threads)
+    specs = [
+        dataclasses.replace(
+            resolve(p, f"{spec.name} walk"), generator=spec.generator, lipm=spec.lipm
+        )
+        for p, _ in planned
+    ]  # the base gait's generator walks the plan (cycloidal or LIPM)
+    runs = run_many(specs, cfg, threads)
     return [
         Walk(target, planned_final(g), g.sim.final_pose.copy(), geo, g)
         for (_, target), geo, g in zip(planned, geometries, runs, strict=True)

@@ -58,8 +58,10 @@ def test_front_indices_matches_brute_force() -> None:
     m = Metrics(40, 40, 0.1, 1.0, 1.0, False, 0, 0, True)
     L = rng.random((60, 2))
     viol = rng.random(60) < 0.2
-    points = [Point((0.0,), m, tuple(L[k]), 1.0 if viol[k] else 0.0) for k in range(len(L))]
+    points = [Point((float(k),), m, tuple(L[k]), 1.0 if viol[k] else 0.0) for k in range(len(L))]
     front = set(front_indices(points))
+    again = [*points, points[min(front)]]  # a point asked twice is on the front once
+    assert set(front_indices(again)) == front
     for k in range(len(L)):
         if viol[k]:
             assert k not in front

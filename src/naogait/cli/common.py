@@ -7,7 +7,7 @@ import argparse
 import math
 import sys
 from pathlib import Path
-from typing import NoReturn
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -188,3 +188,32 @@ def parse_triple(text: str, what: str) -> tuple[float, float, float]:
     except argparse.ArgumentTypeError as exc:
         raise UsageError(f"{what}: {exc}") from None
     return vals  # type: ignore[return-value]
+
+
+def add_replay_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--replay",
+        metavar="FILE.html",
+        help="write an interactive 3D replay (self-contained, works offline; docs/replay.md)",
+    )
+
+
+def check_replay_path(path: str) -> Path:
+    """Refuse a replay path that cannot be written (before anything is simulated)."""
+    p = Path(path)
+    if p.suffix.lower() not in (".html", ".htm"):
+        raise UsageError(f"--replay {path}: must end in .html")
+    if p.is_dir():
+        raise UsageError(f"--replay {path}: is a directory, not a file")
+    if not (p.parent if str(p.parent) else Path(".")).is_dir():
+        raise UsageError(f"--replay {path}: its directory does not exist")
+    return p
+
+
+def write_replay(path: Path, runs: list[Any], cfg: SimConfig) -> Path:
+    """The 3D replay of simulated walks (GaitRun) to ``path`` (atomically)."""
+    from naogait.files import write_atomic
+    from naogait.report.replay import replay_data
+    from naogait.report.replay_html import replay_page
+
+    return write_atomic(path, replay_page([replay_data(g, cfg=cfg) for g in runs]))

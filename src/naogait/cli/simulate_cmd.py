@@ -8,7 +8,9 @@ import numpy as np
 
 from naogait.cli.common import (
     add_gait_arg,
+    add_replay_arg,
     add_sim_args,
+    check_replay_path,
     output_dir,
     sim_config,
     to_json,
@@ -33,6 +35,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
         metavar="FILE",
         help="render offscreen to .mp4/.gif (needs OpenGL, naogait[video])",
     )
+    add_replay_arg(p)
     add_sim_args(p)
     p.set_defaults(run=run_simulate)
 
@@ -44,6 +47,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     if args.video:
         check_video_path(args.video)  # before anything is simulated
     out = output_dir(args.out) if args.out else None
+    replay = check_replay_path(args.replay) if args.replay else None
     g = run(prepare(args.gait, args.rate), cfg)
     r = g.sim
     rms = zmp_rms_from_model(r, g.dynamics)
@@ -67,6 +71,10 @@ def run_simulate(args: argparse.Namespace) -> int:
             f"{np.degrees(r.heading_error):.1f} deg, energy {r.energy.total_energy:.1f} J, "
             f"contact ZMP vs model {rms * 1e3:.1f} mm RMS"
         )
+    if replay is not None:
+        from naogait.cli.common import write_replay
+
+        print(f"wrote {write_replay(replay, [g], cfg)}")
     if args.view:
         print(f"naogait: {view(g.joints, cfg)}")
     if args.video:

@@ -4,18 +4,22 @@ reached (docs/gait.md, "naogait walk")."""
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 
 from naogait.cli.common import (
     UsageError,
+    add_replay_arg,
     add_sim_args,
     add_threads,
+    check_replay_path,
     finite_float,
     output_dir,
     parse_triple,
     sim_config,
     to_json,
     write_dir,
+    write_replay,
 )
 from naogait.files import write_atomic
 from naogait.gait.floor import Floor
@@ -58,6 +62,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     )
     p.add_argument("--out", metavar="DIR", help="write plan.toml, walk.json and walk.png here")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_replay_arg(p)
     add_threads(p)
     add_sim_args(p)
     p.set_defaults(run=run_walk)
@@ -97,6 +102,7 @@ def run_walk(args: argparse.Namespace) -> int:
     floor = parse_slope(args.slope) if args.slope else None
     cfg = sim_config(args)
     out = output_dir(args.out) if args.out else None
+    replay = check_replay_path(args.replay) if args.replay else None
     w = walk(args.gait, to, velocity, args.duration, floor, cfg)
     info = walk_summary(w)
     text = to_json(info)
@@ -123,6 +129,8 @@ def run_walk(args: argparse.Namespace) -> int:
             f"{t['yaw_deg']} deg), reached ({s['x_m']}, {s['y_m']} m, {s['yaw_deg']} deg): "  # type: ignore[index]
             f"{info['error_m'] * 100:.1f} cm and {info['error_deg']:.1f} deg off; {state}"  # type: ignore[operator]
         )
+    if replay is not None:
+        print(f"wrote {write_replay(replay, [w.run], cfg)}")
     return 0
 
 
@@ -138,7 +146,19 @@ def _run_suite(args: argparse.Namespace) -> int:
             raise UsageError(f"walk: --{flag} does not go with --suite (each walk has its own)")
     cfg = sim_config(args)
     out = output_dir(args.out) if args.out else None
+    replay = check_replay_path(args.replay) if args.replay else None
     results = walks(list(SUITE.values()), args.gait, cfg, threads=args.threads)
+    if replay is not None:
+        named = [
+            dataclasses.replace(
+                w.run,
+                prepared=dataclasses.replace(
+                    w.run.prepared, spec=dataclasses.replace(w.run.prepared.spec, name=n)
+                ),
+            )
+            for n, w in zip(SUITE, results, strict=True)
+        ]
+        write_replay(replay, named, cfg)
     info = {name: walk_summary(w) for name, w in zip(SUITE, results, strict=True)}
     text = to_json(info)
     if out is not None:
@@ -164,4 +184,6 @@ def _run_suite(args: argparse.Namespace) -> int:
             f"{s['error_deg']:6.1f}° {s['steps']:5d} {s['duration_s']:5.1f}s "
             f"{s['speed_m_s']:6.3f}m/s {dw['right']:5.1f}/{dw['left']:5.1f}mm"  # type: ignore[index]
         )
+    if replay is not None:
+        print(f"wrote {replay}")
     return 0

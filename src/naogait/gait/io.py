@@ -3,7 +3,10 @@
 A file is a table of :class:`~naogait.gait.params.GaitParams` fields plus the metadata keys
 ``name``, ``description``, ``source``, ``units`` and ``base``; optionally a ``[floor]`` table
 (``slope``, ``direction``) and a footstep plan, an array ``[[steps]]`` of tables with ``side``,
-``x``, ``y``, ``yaw``, ``duration``, ``double_support``, ``lift`` (docs/gait.md, "Plan files").
+``x``, ``y``, ``yaw``, ``duration``, ``double_support``, ``lift`` (docs/gait.md, "Plan files");
+and the generator: ``generator = "cycloidal"`` (the thesis's, default) or ``"lipm"`` (ZMP
+preview control, docs/lipm.md) with an optional ``[lipm]`` table of
+:class:`~naogait.gait.lipm_params.LipmParams` (a file with ``base`` inherits both).
 
 * Units: with ``units = "thesis"`` (the default) lengths are in millimetres and angles in
   degrees, as in the thesis's tables; with ``units = "si"`` in metres and radians. Times are
@@ -26,12 +29,13 @@ from naogait.errors import GaitFileError, ParameterError
 from naogait.files import read_toml
 from naogait.gait import units as u
 from naogait.gait.floor import Floor
+from naogait.gait.lipm_params import GENERATORS, LipmParams, lipm_from_dict
 from naogait.gait.params import STAGED_FIELDS, GaitParams, Staged
 from naogait.gait.plan import Footstep, FootstepPlan, plan_from_params
 from naogait.gait.registry import PRESETS, preset_path
 
-META_KEYS = ("name", "description", "source", "units", "base")
-TABLE_KEYS = ("floor", "steps")
+META_KEYS = ("name", "description", "source", "units", "base", "generator")
+TABLE_KEYS = ("floor", "steps", "lipm")
 STEP_KEYS = ("side", "x", "y", "yaw", "duration", "double_support", "lift")
 FLOOR_KEYS = ("slope", "direction")
 #: GaitParams fields a footstep plan gives through its steps.
@@ -43,7 +47,8 @@ _MAX_BASE_DEPTH = 8
 class GaitSpec:
     """A loaded gait: its ``params`` and its ``plan`` (the straight plan of the parameters,
     or the file's ``[[steps]]``), the metadata, the file's ``units``, ``explicit_plan`` when
-    the file holds steps, and ``given``: the parameters the file itself names (not inherited)."""
+    the file holds steps, ``given``: the parameters the file itself names (not inherited), and
+    the ``generator`` ("cycloidal" or "lipm", with its ``lipm`` settings)."""
 
     name: str
     description: str
@@ -53,6 +58,8 @@ class GaitSpec:
     units: str
     explicit_plan: bool
     given: frozenset[str]
+    generator: str = "cycloidal"
+    lipm: LipmParams | None = None
 
 
 def field_names() -> tuple[str, ...]:
@@ -182,6 +189,7 @@ def spec_from_dict(
 ) -> GaitSpec:
     """A :class:`GaitSpec` from a parsed gait table (resolving ``base``)."""
     base_values: dict[str, Any] | None = None
+    generator, lipm = "cycloidal", None
     if "base" in data:
         if depth >= _MAX_BASE_DEPTH:
             raise GaitFileError(where, "base files nest too deep (a cycle?)")
@@ -191,6 +199,20 @@ def spec_from_dict(
         path = preset_path(ref) if ref in PRESETS else (folder or Path(".")) / ref
         parent = load_spec(path, depth + 1)
         base_values = {f: getattr(parent.params, f) for f in field_names()}
+        generator, lipm = parent.generator, parent.lipm
+    generator = data.get("generator", generator)
+    if generator not in GENERATORS:
+        raise ParameterError(
+            "generator", generator, f"unknown generator; valid: {', '.join(GENERATORS)}"
+        )
+    if "lipm" in data:
+        if generator != "lipm":
+            raise ParameterError("lipm", "table", 'is only for generator = "lipm"')
+        lipm = lipm_from_dict(data["lipm"], where)
+    if generator == "lipm":
+        lipm = lipm or LipmParams()
+    else:
+        lipm = None
     units = data.get("units", "thesis")
     params = params_from_dict(data, where, base_values)
     floor = _floor(data, units, where) if "floor" in data else Floor()
@@ -209,6 +231,8 @@ def spec_from_dict(
         str(units),
         explicit,
         given,
+        str(generator),
+        lipm,
     )
 
 

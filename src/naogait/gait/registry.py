@@ -9,7 +9,14 @@ from typing import Final
 from naogait.errors import ParameterError
 
 #: The presets (the thesis's chapter 5-7 gaits first).
-PRESETS: Final = ("elementary", "oscillating", "aldebaran", "double-support", "optimized")
+PRESETS: Final = (
+    "elementary",
+    "oscillating",
+    "aldebaran",
+    "double-support",
+    "optimized",
+    "lipm",
+)
 
 
 def preset_path(name: str) -> Path:

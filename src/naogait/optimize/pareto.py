@@ -75,8 +75,14 @@ class ParetoResult:
 
 
 def front_indices(points: Sequence[Point]) -> tuple[int, ...]:
-    """Indices of the feasible points no other feasible point dominates (all losses <=, one <)."""
-    idx = [k for k, p in enumerate(points) if p.feasible]
+    """Indices of the feasible points no other feasible point dominates (all losses <=, one <);
+    a point asked again (the same x) is listed once, at its first evaluation."""
+    seen: set[tuple[float, ...]] = set()
+    idx = []
+    for k, p in enumerate(points):
+        if p.feasible and p.x not in seen:
+            seen.add(p.x)
+            idx.append(k)
     L = np.array([points[k].losses for k in idx]) if idx else np.zeros((0, 1))
     out = []
     for a, k in enumerate(idx):

@@ -70,6 +70,7 @@ def table(runs: list[GaitRun], cfg: SimConfig | None = None) -> list[dict[str, o
         e = r.energy
         row: dict[str, object] = {
             "gait": g.name,
+            "generator": g.prepared.spec.generator,
             "W1_dy_p_mm": g.traj.params.dy_p.cruise * 1e3,
             "W2_dz_f_mm": g.traj.params.dz_f.cruise * 1e3,
         }
@@ -164,6 +165,51 @@ def explanation(rows: list[dict[str, object]]) -> str:
             + ": in simulation these joints saturate and track their targets less well."
         )
     return " ".join(text)
+
+
+#: The criteria of the verdict: row key (R/L pairs by their stem), label, better, unit, scale.
+CRITERIA = (
+    ("delta_w_model", "delta_w* of the model ZMP", "min", "mm"),
+    ("delta_w_sim", "delta_w* of the simulated contact ZMP", "min", "mm"),
+    ("survival_rate", "survival under perturbations", "max", "%"),
+    ("weakest_push", "weakest of the four push limits", "max", "N s"),
+    ("energy_j", "energy", "min", "J"),
+    ("speed_m_s", "speed", "max", "m/s"),
+)
+
+
+def _criterion(r: dict[str, object], key: str) -> float | None:
+    if f"{key}_R_mm" in r:
+        return 0.5 * (float(r[f"{key}_R_mm"]) + float(r[f"{key}_L_mm"]))  # type: ignore[arg-type]
+    if key == "weakest_push":
+        pushes = [r.get(f"max_push_{d}_Ns") for d in ("forward", "backward", "left", "right")]
+        return None if None in pushes else min(float(p) for p in pushes)  # type: ignore[arg-type]
+    v = r.get(key)
+    if v is None:
+        return None
+    return 100.0 * float(v) if key == "survival_rate" else float(v)  # type: ignore[arg-type]
+
+
+def verdict(rows: list[dict[str, object]]) -> str:
+    """Which gait is best on what, with the figures (walks that fell are not ranked on their
+    simulated figures)."""
+    if len(rows) < 2:
+        return ""
+    parts = []
+    for key, label, better, unit in CRITERIA:
+        simulated = key != "delta_w_model"
+        vals = {
+            str(r["gait"]): v
+            for r in rows
+            if (v := _criterion(r, key)) is not None and not (simulated and r["fell"])
+        }
+        if len(vals) < 2:
+            continue
+        pick = min if better == "min" else max
+        best = pick(vals, key=lambda n: vals[n])
+        ranked = ", ".join(f"{n} {vals[n]:.3g}" for n in sorted(vals, key=lambda n: vals[n]))
+        parts.append(f"{label}: {best} ({ranked} {unit})")
+    return ("Best on each criterion — " + "; ".join(parts) + ".") if parts else ""
 
 
 def energy_explanation(rows: list[dict[str, object]]) -> str:

@@ -9,7 +9,7 @@ import html
 import numpy as np
 
 from naogait.pipeline import GaitRun
-from naogait.report.compare import energy_explanation, explanation
+from naogait.report.compare import energy_explanation, explanation, verdict
 from naogait.report.figures import new_figure, png_bytes
 from naogait.robustness.report import RobustnessReport
 
@@ -157,6 +157,7 @@ def html_report(
     """A self-contained HTML page (figures embedded)."""
     cols = [
         "gait",
+        "generator",
         "W1_dy_p_mm",
         "W2_dz_f_mm",
         "delta_w_model_R_mm",
@@ -222,6 +223,10 @@ def html_report(
             "<h3>Robustness: survival over perturbed trials and push limits "
             f"(docs/robustness.md)</h3>{_img(robustness_figure(robust))}<p>{text}</p>" + figs
         )
+    from naogait.report.replay import replay_data
+    from naogait.report.replay_html import replay_section
+
+    replay = replay_section([replay_data(g) for g in runs])
     params = "".join(
         f"<h3>{html.escape(g.name)}</h3><p>{html.escape(g.description)}</p><pre>"
         f"{html.escape(_params_text(g))}</pre>"
@@ -233,6 +238,8 @@ def html_report(
 td,th{{border:1px solid #aaa;padding:3px 6px;font-size:12px}}img{{max-width:100%}}</style>
 </head><body>
 <h1>Nao V5 gait comparison (thesis chapter 7)</h1>
+<h2>The walks in 3D</h2>
+{replay}
 <p>Stability index δw* (7.4), in mm (smaller is more stable), from four ZMPs: the model ZMP
 (Newton-Euler on the planned motion), the simulated contact ZMP (where the ZMP physically is),
 the simulated FSRs under a rigid sole, and the FSR values Webots for Nao infers (naoqisim), which
@@ -240,6 +247,7 @@ is how the thesis computed its Table 7.3. Energy and charge are estimates from t
 actuator torques (docs/simulation.md).</p>
 <table><tr>{head}</tr>{body}</table>
 <p>{html.escape(explanation(rows))}</p>
+<p>{html.escape(verdict(rows))}</p>
 <p>{html.escape(energy_explanation(rows))}</p>
 {figs}
 <h2>Parameters</h2>{params}

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from naogait.files import to_json, write_atomic
 from naogait.pipeline import GaitLike, GaitRun, run_many
-from naogait.report.compare import explanation, table
+from naogait.report.compare import explanation, table, verdict
 from naogait.robustness.report import RobustnessReport, robustness
 from naogait.sim.config import SimConfig
 
@@ -50,7 +50,8 @@ def compare(
             rep = robustness(g.prepared, trials, seed, None, cfg, threads, pushes, progress)
             reports.append(rep)
             row |= robustness_columns(rep)
-    return Comparison(runs, rows, explanation(rows), reports)
+    text = " ".join(t for t in (explanation(rows), verdict(rows)) if t)
+    return Comparison(runs, rows, text, reports)
 
 
 def robustness_columns(rep: RobustnessReport) -> dict[str, object]:

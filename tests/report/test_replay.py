@@ -1,0 +1,92 @@
+"""The 3D replay's data and file: poses from MuJoCo's kinematics equal the simulation's own
+records, the page is self-contained and small enough. Tolerances: float32 storage (1e-5 m)."""
+
+from __future__ import annotations
+
+import base64
+import json
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from naogait.cli.main import main
+from naogait.pipeline import run
+from naogait.report.replay import replay_data
+from naogait.report.replay_html import replay_page, three_version
+
+
+def _floats(text: str) -> np.ndarray:
+    return np.frombuffer(base64.b64decode(text), dtype="<f4").astype(float)
+
+
+@pytest.fixture(scope="module")
+def walk():  # type: ignore[no-untyped-def]
+    return run("double-support")
+
+
+def test_poses_are_the_simulated_and_planned_ones(walk) -> None:  # type: ignore[no-untyped-def]
+    d = replay_data(walk)
+    r = walk.sim
+    assert d["frames"] == len(np.arange(0, r.t[-1] + 1e-9, 1 / d["fps"]))
+    poses = _floats(d["sim"]).reshape(d["frames"], d["bodies"], 7)
+    t = np.arange(d["frames"]) / d["fps"]
+    k = np.abs(r.t[None, :] - t[:, None]).argmin(axis=1)  # the nearest record
+    names = {g["name"] for g in d["geoms"]}
+    assert {"torso_geom", "head_geom", "l_sole_geom", "r_sole_geom"} <= names
+    torso = next(g["b"] for g in d["geoms"] if g["name"] == "torso_geom")
+    np.testing.assert_allclose(poses[:, torso, :3], r.torso_pos[k], atol=1e-5)
+    # a sole body: MuJoCo's FK of (torso pose, joint angles) lands on the recorded sole
+    sole = next(g["b"] for g in d["geoms"] if g["name"] == "l_sole_geom")
+    geom = next(g for g in d["geoms"] if g["name"] == "l_sole_geom")
+    assert np.abs(poses[:, sole, :3] - r.sole_pos[k, 0]).max() < 0.01 + np.linalg.norm(geom["pos"])
+    ghost = _floats(d["ghost"]).reshape(poses.shape)
+    jt = walk.joints
+    kp = np.abs(jt.t[None, :] - t[:, None]).argmin(axis=1)
+    np.testing.assert_allclose(ghost[:, torso, :3], jt.T_world_torso[kp, :3, 3], atol=1e-5)
+    assert len(d["footprints"]) == len(walk.traj.footprints)
+    counts = np.array(d["support_count"])
+    assert counts.min() >= 4 and counts.max() <= 8  # one or two soles down, never none
+    assert not d["fell"] and d["fell_text"] == ""
+
+
+def test_page_is_self_contained_and_small(walk, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    page = replay_page([replay_data(walk)])
+    size = len(page.encode())
+    assert size <= 5e6, size  # a 14.5-s walk: 1.8 MB measured (goal <= 5 MB per 15 s)
+    assert not re.search(r"<(script|link|img)[^>]+(src|href)=", page)  # nothing fetched
+    assert three_version() == "three@0.160.0"
+    data = page.split('id="naogait-replay-data">', 1)[1].split("</script>", 1)[0]
+    assert json.loads(data)[0]["name"] == "double-support"
+    licence = Path(__file__).parents[2] / "src/naogait/report/vendor/three/LICENSE"
+    assert "MIT" in licence.read_text()
+
+
+def falling():  # type: ignore[no-untyped-def]
+    """The aldebaran gait with 5 mm of sway instead of 38.5: falls at 1.77 s."""
+    from naogait.optimize.search import gait_at
+    from naogait.pipeline import resolve
+
+    return run(gait_at(resolve("aldebaran").params, ("dy_p",), (5.0,)))
+
+
+def test_a_fall_is_marked() -> None:
+    fallen = falling()
+    d = replay_data(fallen)
+    assert d["fell"] and d["t_fall"] == pytest.approx(fallen.sim.t_fall)
+    assert d["fell_text"].startswith(f"fell at t = {fallen.sim.t_fall:.2f} s, ")
+
+
+def test_cli_replay_and_bad_paths(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    out = tmp_path / "r.html"
+    assert main(["simulate", "elementary", "--replay", str(out)]) == 0
+    assert out.stat().st_size > 700_000 and "naogait-replay-data" in out.read_text()
+    capsys.readouterr()
+    for bad, why in (
+        (tmp_path / "r.png", "must end in .html"),
+        (tmp_path / "no" / "r.html", "directory does not exist"),
+    ):
+        assert main(["simulate", "elementary", "--replay", str(bad)]) == 2
+        err = capsys.readouterr().err.strip()
+        assert why in err and len(err.splitlines()) == 1

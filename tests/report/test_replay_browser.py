@@ -1,0 +1,93 @@
+"""The replay in a real browser: headless Chromium (Debian's, installed by ``make test``)
+opens the report from disk; no console errors, no network request, the replay plays, and two
+frames differ inside the 3D view and show the robot. Screenshots: build/test-artifacts/."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from naogait.pipeline import run
+from naogait.report.compare import table
+from naogait.report.compare_html import html_report
+from tests.report.test_replay import falling
+
+ARTIFACTS = Path(__file__).parents[2] / "build" / "test-artifacts"
+
+
+def _chromium() -> str:
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        path = shutil.which(name)
+        if path:
+            return path
+    if os.environ.get("NAOGAIT_BROWSER") == "required":
+        pytest.fail("no Chromium on PATH (make test installs Debian's chromium)")
+    pytest.skip("no Chromium on PATH (make test installs it)")
+
+
+def _robot_pixels(png: bytes) -> int:
+    """Pixels of the robot's orange (0xe0762f, shaded) in a screenshot."""
+    import io
+
+    import matplotlib.image as mpimg
+
+    img = mpimg.imread(io.BytesIO(png))[..., :3]
+    r, g, b = img[..., 0], img[..., 1], img[..., 2]
+    return int(((r > 0.45) & (r - b > 0.25) & (g < r - 0.1)).sum())
+
+
+@pytest.mark.slow
+def test_report_replay_in_chromium(tmp_path: Path) -> None:
+    playwright = pytest.importorskip("playwright.sync_api")
+    exe = _chromium()
+    runs = [run("aldebaran"), falling()]  # the second falls at 1.77 s
+    page_file = tmp_path / "index.html"
+    page_file.write_text(html_report(runs, table(runs)))
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    errors: list[str] = []
+    requests: list[str] = []
+    with playwright.sync_playwright() as p:
+        browser = p.chromium.launch(
+            executable_path=exe,
+            args=["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"],
+        )
+        page = browser.new_page(viewport={"width": 1280, "height": 900})
+        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.on("request", lambda r: requests.append(r.url))
+        page.goto(page_file.as_uri())
+        page.wait_for_function("window.naogaitReplay && window.naogaitReplay.ready")
+        # it opens in view, playing in a loop
+        assert page.evaluate("naogaitReplay.playing()")
+        t0 = page.evaluate("naogaitReplay.time()")
+        time.sleep(1.0)
+        t1 = page.evaluate("naogaitReplay.time()")
+        assert t1 > t0 + 0.3
+        canvas = page.locator("#naogait-replay canvas")
+        assert canvas.bounding_box()["y"] < 900  # in view when the report opens
+        page.evaluate("naogaitReplay.pause(); naogaitReplay.seek(1.0)")
+        shot1 = canvas.screenshot(path=str(ARTIFACTS / "replay_t1.png"))
+        page.evaluate("naogaitReplay.seek(7.0)")
+        shot2 = canvas.screenshot(path=str(ARTIFACTS / "replay_t7.png"))
+        page.evaluate("naogaitReplay.select(1); naogaitReplay.pause(); naogaitReplay.seek(5.0)")
+        fall = page.locator("[data-role=fall]").inner_text()
+        canvas.screenshot(path=str(ARTIFACTS / "replay_fall.png"))
+        browser.close()
+    assert not errors, errors
+    assert all(u.startswith(("file:", "data:", "blob:")) for u in requests), requests
+    import io
+
+    import matplotlib.image as mpimg
+
+    a = mpimg.imread(io.BytesIO(shot1))[..., :3]
+    b = mpimg.imread(io.BytesIO(shot2))[..., :3]
+    assert a.shape == b.shape
+    changed = np.abs(a - b).max(axis=2) > 0.05
+    assert changed.mean() > 0.005  # the robot moved: measured about 2 % of the view changes
+    assert _robot_pixels(shot1) > 2000 and _robot_pixels(shot2) > 2000
+    assert fall.startswith("fell at t = ")
