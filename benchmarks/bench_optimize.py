@@ -6,10 +6,12 @@ Prints:
 * the thesis's optimisation (7 walks + paraboloid fit + the optimum's walk) on 2 threads [<= 5 s];
 * ``--walks`` distinct 10.5-s walks (double-support around its chapter-7 point, 19 steps)
   measured as the optimiser measures them (generation, feasibility, coupled IK, MuJoCo,
-  delta_w*, speed, cost of transport, joint/torque limits) on the local backend, 2 threads
-  [>= 500 walks in <= 60 s], walks/s per core (to plan a cluster);
-* the same walks on a local Ray instance with 2 CPUs [throughput >= 0.9 of local], after
-  one warm-up batch (worker start-up and numba caches are not counted);
+  delta_w*, speed, cost of transport, joint/torque limits) on the local backend, 2 worker
+  processes, after one warm-up batch [>= 500 walks in <= 60 s], walks/s per core (to plan a
+  cluster);
+* 128 of the walks on the local backend and on a local Ray instance with 2 CPUs, alternately,
+  best of two each [Ray throughput >= 0.9 of local], after a warm-up batch (worker start-up
+  and numba caches are not counted);
 * the raw MuJoCo stepping of the same number of steps on one core, as the floor.
 """
 
@@ -53,12 +55,16 @@ def main() -> None:
     gaits = [gait_at(base, ("dy_p", "dz_f"), tuple(x)) for x in pts]
     duration = prepare(base).spec.plan.duration
     local = LocalExecutor(2)
-    t0 = time.perf_counter()
-    m_local = local.measure(gaits, None, None)
-    t_local = time.perf_counter() - t0
+    try:
+        local.measure(gaits[:8], None, None)  # warm-up: the worker processes start
+        t0 = time.perf_counter()
+        m_local = local.measure(gaits, None, None)
+        t_local = time.perf_counter() - t0
+    finally:
+        local.close()
     n = len(gaits)
     print(
-        f"local backend, 2 threads: {n} walks of {duration:.1f} s in {t_local:.1f} s "
+        f"local backend, 2 processes: {n} walks of {duration:.1f} s in {t_local:.1f} s "
         f"(goal: >= 500 in <= 60 s): {n / t_local:.2f} walks/s, "
         f"{n / t_local / 2:.2f} walks/s per core, {sum(not m.fell for m in m_local)} stayed up"
     )
@@ -82,17 +88,29 @@ def main() -> None:
     )
     if args.no_ray:
         return
+    # backend ratio: the same 128 walks, local and Ray alternately, best of two each (the
+    # machine's speed drifts by tens of percent over minutes)
+    part = gaits[:128]
+    local = LocalExecutor(2)
     ray = RayExecutor(cpus=2)
+    best = {"local": float("inf"), "ray": float("inf")}
+    same = True
     try:
-        ray.measure(gaits[:8], None, None)  # warm-up: workers import naogait, build the model
-        t0 = time.perf_counter()
-        m_ray = ray.measure(gaits, None, None)
-        t_ray = time.perf_counter() - t0
+        local.measure(part[:8], None, None)
+        ray.measure(part[:8], None, None)  # warm-up: workers import naogait, build the model
+        for _ in range(2):
+            for name, run in (("local", local), ("ray", ray)):
+                t0 = time.perf_counter()
+                got = run.measure(part, None, None)
+                best[name] = min(best[name], time.perf_counter() - t0)
+                same = same and got == m_local[:128]
     finally:
+        local.close()
         ray.close()
     print(
-        f"ray backend, local instance, 2 CPUs: {n / t_ray:.2f} walks/s; ray / local "
-        f"throughput {t_local / t_ray:.2f} (goal >= 0.9); same metrics: {m_ray == m_local}"
+        f"128 walks, best of 2: local {128 / best['local']:.2f} walks/s, ray (local instance, "
+        f"2 CPUs) {128 / best['ray']:.2f} walks/s; ray / local throughput "
+        f"{best['local'] / best['ray']:.2f} (goal >= 0.9); same metrics: {same}"
     )
 
 

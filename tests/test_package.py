@@ -54,7 +54,10 @@ def test_the_wheel_runs_the_demo_from_another_directory(tmp_path: Path) -> None:
     work = tmp_path / "elsewhere"
     work.mkdir()
     run = subprocess.run(
-        [str(venv / "bin" / "naogait"), "demo"], cwd=work, capture_output=True, text=True
+        [str(venv / "bin" / "naogait"), "demo", "--trials", "4", "--no-pushes"],
+        cwd=work,
+        capture_output=True,
+        text=True,
     )
     assert run.returncode == 0, run.stderr
     assert (work / "report" / "index.html").stat().st_size > 100_000

@@ -14,7 +14,9 @@ def test_compare_default_gaits(capsys: pytest.CaptureFixture[str], tmp_path: Pat
     assert main(["compare", "--out", str(tmp_path), "--json", "--trials", "0"]) == 0
     info = json.loads(capsys.readouterr().out)
     rows = {r["gait"]: r for r in info["rows"]}
-    assert set(rows) == {"aldebaran", "double-support", "optimized"}
+    assert set(rows) == {"aldebaran", "double-support", "optimized", "fast"}
+    fast = rows.pop("fast")  # the search's fastest gait (docs/optimization.md)
+    assert fast["fell"] is False and fast["speed_m_s"] > 0.15  # measured 0.158 m/s
     for r in rows.values():
         assert r["fell"] is False and r["distance_m"] > 0.7
         assert len(r["delta_k_sim_mm"]) > 20

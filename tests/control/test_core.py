@@ -111,3 +111,13 @@ def test_config_file_units_and_errors() -> None:
     ):
         with pytest.raises(ParameterError, match=needle):
             controller_from_dict(bad)
+
+
+def test_the_robot_side_tables_are_naogaits() -> None:
+    """control/core.py keeps its own copy of the leg-joint names and FSR positions (it runs
+    stand-alone on the robot); they must be model.constants' (exact)."""
+    from naogait.model import constants as c
+
+    assert list(core.LEG_JOINTS) == [*c.LEG_JOINTS["left"], *c.LEG_JOINTS["right"]]
+    fsr = [c.FSR_POSITIONS[n] for side in ("left", "right") for n in c.FSR_NAMES[side]]
+    assert [tuple(map(float, p)) for p in fsr] == [tuple(p) for p in core.FSR_XY]

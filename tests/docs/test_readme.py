@@ -30,3 +30,19 @@ def test_verb_table_is_the_parsers() -> None:
     verbs = set(sub.choices)  # type: ignore[union-attr]
     table = set(re.findall(r"^\| `naogait (\w+)", README.read_text(), flags=re.M))
     assert table == verbs
+
+
+def test_every_option_in_the_verb_table_exists() -> None:
+    """Each ``--option`` a row of the verb table names is an option of that verb's parser."""
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    rows = re.findall(r"^\| `naogait (\w+)([^`]*)`", README.read_text(), flags=re.M)
+    assert rows
+    for verb, usage in rows:
+        known = {
+            opt
+            for action in sub.choices[verb]._actions  # type: ignore[index]
+            for opt in action.option_strings
+        }
+        for opt in re.findall(r"(--[a-z][a-z-]*|-[a-z]\b)", usage):
+            assert opt in known, f"README: naogait {verb} has no option {opt}"

@@ -141,7 +141,12 @@ def test_each_preset_loads_samples_is_feasible_and_plots(name: str, tmp_path: Pa
     assert meta["name"] == name
     traj = generate(params)
     feasibility.check(traj)
-    assert len(traj.t) == round(params.duration * 100) + 1
+    # 100 Hz from 0 to the end, the end included (fast's 9.721 s ends off the 10-ms grid)
+    assert traj.t[0] == 0.0 and abs(traj.t[-1] - params.duration) < 1e-12
+    assert len(traj.t) == int(np.floor(params.duration * 100 + 1e-9)) + 1 + (
+        not np.isclose(params.duration * 100, round(params.duration * 100))
+    )
+    assert np.all(np.diff(traj.t) <= 0.01 + 1e-12)
     out = save(gait_figure(traj, name), tmp_path / "g.png")
     assert out.stat().st_size > 10_000
 

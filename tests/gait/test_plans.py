@@ -27,11 +27,16 @@ BODY = load("aldebaran").params
 
 
 def _max_difference(a: object, b: object) -> float:
+    """Largest difference of positions [m] and angles [rad]; of their first and second
+    derivatives relative to their magnitude where it exceeds 1 (m/s, m/s^2, rad/s, rad/s^2):
+    a 1e-12 m rounding difference of a pose becomes 1e-12 / T^2 in its acceleration."""
     err = 0.0
     for name in ("pelvis", "lfoot", "rfoot"):
         ta, tb = getattr(a, name), getattr(b, name)
         for f in ("pos", "vel", "acc", "ang", "ang_vel", "ang_acc"):
-            err = max(err, float(np.abs(getattr(ta, f) - getattr(tb, f)).max()))
+            x, y = getattr(ta, f), getattr(tb, f)
+            scale = 1.0 if f in ("pos", "ang") else max(1.0, float(np.abs(y).max()))
+            err = max(err, float(np.abs(x - y).max()) / scale)
     return err
 
 

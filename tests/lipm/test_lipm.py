@@ -66,6 +66,9 @@ def test_reference_sits_on_the_support_sole() -> None:
     assert np.all(w[labels == "left"] == 1.0) and np.all(w[labels == "right"] == 0.0)
     assert w[0] == 0.5 and abs(w[-1] - 0.5) < 1e-12
     assert np.abs(np.diff(w)).max() < 0.2  # continuous: 0.1-s cycloidal transfers at 100 Hz
+    inside = zmp_reference(traj, inset=0.02) - zmp_reference(traj)
+    np.testing.assert_allclose(inside[labels == "left"] - [0.0, -0.02], 0.0, atol=1e-12)
+    np.testing.assert_allclose(inside[labels == "right"] - [0.0, 0.02], 0.0, atol=1e-12)
 
 
 @pytest.fixture(scope="module")
@@ -104,17 +107,18 @@ def test_takes_omnidirectional_plans() -> None:
 
 def test_preset_and_files(tmp_path: Path) -> None:
     spec = resolve("lipm")
-    assert spec.generator == "lipm" and spec.lipm == LipmParams()
+    assert spec.generator == "lipm" and spec.lipm == LipmParams(inset=0.02)
     assert spec.params == resolve("double-support").params
     child = tmp_path / "c.toml"
     child.write_text('base = "lipm"\nname = "c"\n[lipm]\npreview_s = 1.0\n')
-    assert resolve(child).lipm == LipmParams(preview_s=1.0)
+    assert resolve(child).lipm == LipmParams(preview_s=1.0)  # a table replaces the parent's
     bad = {
         'base = "lipm"\n[lipm]\nhorizon = 1\n': "valid keys: preview_s",
         'base = "double-support"\n[lipm]\npreview_s = 1\n': 'only for generator = "lipm"',
         'base = "double-support"\ngenerator = "zmp"\n': "valid: cycloidal, lipm",
         'base = "lipm"\n[lipm]\ncorrections = -1\n': "lipm.corrections",
         'base = "lipm"\n[lipm]\npreview_s = nan\n': "lipm.preview_s",
+        'base = "lipm"\n[lipm]\ninset = 0.1\n': "lipm.inset",
     }
     for text, match in bad.items():
         child.write_text(text)

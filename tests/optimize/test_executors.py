@@ -12,6 +12,8 @@ from naogait.pipeline import resolve
 
 
 def test_backend_names_are_checked() -> None:
+    with pytest.raises(ParameterError, match="--threads"):
+        LocalExecutor(0)
     assert BACKENDS == ("local", "ray")
     assert isinstance(executor("local", 2), LocalExecutor)
     with pytest.raises(ParameterError, match="valid backends: local, ray"):
@@ -24,7 +26,12 @@ def test_backend_names_are_checked() -> None:
 def test_ray_gives_the_local_metrics_exactly() -> None:
     params = [resolve(n).params for n in ("aldebaran", "double-support", "optimized")]
     trials = TrialSet(2, seed=4)
-    local = LocalExecutor(2).measure(params, None, trials)
+    pool = LocalExecutor(2)
+    try:
+        local = pool.measure(params, None, trials)
+    finally:
+        pool.close()
+    assert LocalExecutor(1).measure(params, None, trials) == local  # processes = in process
     run = executor("ray", 2)
     try:
         remote = run.measure(params, None, trials)

@@ -24,7 +24,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
         "gaits",
         nargs="*",
         default=list(DEFAULT_GAITS),
-        help="presets or .toml files (default: the three gaits of chapter 7)",
+        help="presets or .toml files (default: the three gaits of chapter 7 and fast)",
     )
     p.add_argument("--out", default="report", help="report directory (default report/)")
     add_threads(p)

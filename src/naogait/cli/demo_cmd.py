@@ -12,13 +12,13 @@ from pathlib import Path
 
 import numpy as np
 
-from naogait.cli.common import output_dir, to_json, write_dir
+from naogait.cli.common import UsageError, output_dir, to_json, write_dir
 from naogait.files import write_atomic
 from naogait.model.mjcf import build_mjcf
 from naogait.model.posture import posture
 from naogait.model.urdf import build_urdf
 from naogait.report.compare import text_table
-from naogait.report.main_job import DEFAULT_GAITS, compare, write_comparison
+from naogait.report.main_job import DEFAULT_GAITS, DEFAULT_TRIALS, compare, write_comparison
 from naogait.sim.checks import mdh_vs_mujoco, model_summary
 from naogait.sim.stand import stand
 
@@ -27,10 +27,19 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
     p = sub.add_parser("demo", help="run the main job (what `make demo` runs)")
     p.add_argument("--out", default="build", help="model files and summary (created if missing)")
     p.add_argument("--report", default="report", help="comparison report directory")
+    p.add_argument(
+        "--trials",
+        type=int,
+        default=DEFAULT_TRIALS,
+        help=f"perturbed trials per gait (default {DEFAULT_TRIALS}; 0: no robustness)",
+    )
+    p.add_argument("--no-pushes", action="store_true", help="skip the push-limit search")
     p.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.trials < 0:
+        raise UsageError(f"--trials = {args.trials}: must be >= 0")
     out = write_dir(output_dir(args.out))
     report = output_dir(args.report)
     write_atomic(out / "nao.xml", build_mjcf())
@@ -56,8 +65,8 @@ def run(args: argparse.Namespace) -> int:
         f"max tilt {np.degrees(standing.max_tilt):.2f} deg"
     )
     print(f"  summary: {out / 'summary.json'}")
-    print(f"naogait compare (thesis chapter 7): {', '.join(DEFAULT_GAITS)}")
-    result = compare(DEFAULT_GAITS)
+    print(f"naogait compare (thesis chapter 7, and the fast gait): {', '.join(DEFAULT_GAITS)}")
+    result = compare(DEFAULT_GAITS, trials=args.trials, pushes=not args.no_pushes)
     write_comparison(result, report)
     print(text_table(result.rows))
     print(result.explanation)

@@ -122,7 +122,7 @@ def _names(text: str) -> tuple[str, ...]:
 def run(args: argparse.Namespace) -> int:
     base = resolve(args.gait).params
     if args.method in METHODS:
-        from naogait.cli.pareto_cmd import run_pareto
+        from naogait.cli.optimize_pareto import run_pareto
 
         return run_pareto(args, base)
     for opt in ("constraint", "batch", "address"):

@@ -29,6 +29,8 @@ class LipmParams:
             ZMP error fed back through the preview controller.
         transfer_s: shortest time [s] over which the ZMP reference moves onto the first
             support foot when the first step has no double support (0.02 - 1).
+        inset: lateral offset [m] of the single-support reference from the sole centroid
+            toward the other foot (0 - 0.04): less sway, the ZMP nearer the inner edge.
     """
 
     preview_s: float = 1.6
@@ -36,6 +38,7 @@ class LipmParams:
     r_jerk: float = 1e-6
     corrections: int = 1
     transfer_s: float = 0.2
+    inset: float = 0.0
 
     def __post_init__(self) -> None:
         checks = (
@@ -43,6 +46,7 @@ class LipmParams:
             ("q_zmp", 1e-12, 1e12),
             ("r_jerk", 1e-15, 1e6),
             ("transfer_s", 0.02, 1.0),
+            ("inset", 0.0, 0.04),
         )
         for name, lo, hi in checks:
             v = getattr(self, name)

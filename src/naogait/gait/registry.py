@@ -16,6 +16,7 @@ PRESETS: Final = (
     "double-support",
     "optimized",
     "lipm",
+    "fast",
 )
 
 

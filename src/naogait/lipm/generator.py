@@ -96,7 +96,7 @@ def lipm_walk(
     first = (base.t >= s.t_start[0]) & (base.t < s.t_end[0])
     z_c = float(np.mean(com0[first, 2]))
     gains = preview_gains(dt, z_c, cfg.preview_s, cfg.q_zmp, cfg.r_jerk)
-    p_ref = zmp_reference(base, cfg.transfer_s)
+    p_ref = zmp_reference(base, cfg.transfer_s, cfg.inset)
     axes = [track(gains, p_ref[:, i], com0[0, i]) for i in range(2)]
     c = np.stack([a.c for a in axes], axis=1)
     cd = np.stack([a.cd for a in axes], axis=1)

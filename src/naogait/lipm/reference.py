@@ -52,12 +52,16 @@ def support_weight(traj: GaitTrajectory, transfer_s: float) -> np.ndarray:
     return w
 
 
-def zmp_reference(traj: GaitTrajectory, transfer_s: float = 0.2) -> np.ndarray:
+def zmp_reference(traj: GaitTrajectory, transfer_s: float = 0.2, inset: float = 0.0) -> np.ndarray:
     """The ZMP reference (N, 2) [m] in floor coordinates of a walk's footsteps (its feet as
-    sampled in ``traj``; only the support feet's poses matter)."""
+    sampled in ``traj``; only the support feet's poses matter), each sole's point moved
+    ``inset`` [m] toward the other foot along the sole's lateral axis."""
     Rf = None if traj.floor.flat else traj.floor.R_world_floor
     cl = sole_centroid(traj.T_world_sole("left"), "left", Rf)
     cr = sole_centroid(traj.T_world_sole("right"), "right", Rf)
+    if inset:  # each sole's y axis in floor coordinates: the left's points away from the right
+        cl = cl - inset * traj.floor.on_floor_xy(traj.T_world_sole("left")[:, :3, 1])
+        cr = cr + inset * traj.floor.on_floor_xy(traj.T_world_sole("right")[:, :3, 1])
     w = support_weight(traj, transfer_s)[:, None]
     return w * cl + (1.0 - w) * cr
 

@@ -1,7 +1,8 @@
 """Where the optimiser's simulations run: one interface, two backends.
 
 An executor measures a batch of gaits (:func:`naogait.optimize.measure.measure`) and returns
-their metrics in order. ``local`` (default, no setup): this process, ``threads`` walks at a time.
+their metrics in order. ``local`` (default, no setup): this machine, ``threads`` worker
+processes.
 ``ray``: a Ray cluster (``address``, e.g. ``ray://head:10001`` or ``auto``; without one naogait
 starts a local Ray instance): the batch is split into chunks, one Ray task per chunk, each
 simulating its walks one at a time. Simulations are deterministic and do not depend on the
@@ -12,8 +13,11 @@ Multi-node use: docs/optimization.md, "On a cluster".
 from __future__ import annotations
 
 import math
+import signal
 import socket
 from collections.abc import Sequence
+from concurrent.futures import ProcessPoolExecutor
+from multiprocessing import get_context
 from typing import Any, Protocol
 
 from naogait.errors import DependencyError, ParameterError
@@ -37,20 +41,52 @@ class Executor(Protocol):
 
 
 class LocalExecutor:
-    """This process, ``threads`` walks at a time."""
+    """This machine, ``threads`` worker processes (one: this process).
+
+    Each worker process measures whole gaits (generation, IK, simulation, indices), so the
+    per-walk Python work runs in parallel too; with threads in one process it would hold the
+    GIL between the simulations (measured: 2.5 walks/s on 2 cores with threads against 4.4
+    with processes, benchmarks/bench_optimize.py). The pool starts on the first batch
+    (``spawn``: a fresh interpreter, no state forked from this one) and lives until
+    :meth:`close`."""
 
     name = "local"
 
     def __init__(self, threads: int = 2) -> None:
+        if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+            raise ParameterError("--threads", threads, "must be an integer >= 1")
         self.threads = threads
+        self._pool: ProcessPoolExecutor | None = None
 
     def measure(
         self, params: Sequence[GaitParams], cfg: SimConfig | None, trials: TrialSet | None
     ) -> list[Metrics]:
-        return measure(params, cfg, self.threads, trials)
+        items = list(params)
+        if self.threads == 1 or len(items) < 2:
+            return measure(items, cfg, 1, trials)
+        if self._pool is None:
+            self._pool = ProcessPoolExecutor(
+                self.threads, mp_context=get_context("spawn"), initializer=_quiet_worker
+            )
+        chunks = _chunks(items, self.threads)
+        futures = [self._pool.submit(_measure_chunk, ch, cfg, trials) for ch in chunks]
+        return [m for f in futures for m in f.result()]
 
     def close(self) -> None:
-        pass
+        if self._pool is not None:
+            self._pool.shutdown(cancel_futures=True)
+            self._pool = None
+
+
+def _quiet_worker() -> None:
+    """Ctrl-C is the parent's to handle (it keeps the results and exits 130)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _chunks(items: list[GaitParams], workers: int) -> list[list[GaitParams]]:
+    """About two chunks per worker, in order."""
+    size = max(1, math.ceil(len(items) / (2 * workers)))
+    return [items[a : a + size] for a in range(0, len(items), size)]
 
 
 def _measure_chunk(
@@ -114,9 +150,7 @@ class RayExecutor:
         items = list(params)
         if not items:
             return []
-        size = max(1, math.ceil(len(items) / (2 * self.cpus)))
-        chunks = [items[a : a + size] for a in range(0, len(items), size)]
-        futures = [self.remote.remote(ch, cfg, trials) for ch in chunks]
+        futures = [self.remote.remote(ch, cfg, trials) for ch in _chunks(items, self.cpus)]
         return [m for part in self.ray.get(futures) for m in part]
 
     def close(self) -> None:

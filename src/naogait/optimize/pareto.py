@@ -155,32 +155,37 @@ def pareto_search(
     study = optuna.create_study(directions=["minimize"] * len(objectives), sampler=sampler)  # type: ignore[arg-type]
     extra = f"{method}|{[o.name for o in objectives]}|{[str(c) for c in constraints]}|{trials!r}"
     store = ResultsFile(results, names, context_of(base, cfg, extra))
+    own = executor is None
     run = executor or LocalExecutor()
     points: list[Point] = []
     simulated = 0
     single_penalty = method == "cmaes"
-    while len(points) < budget:
-        asked = [study.ask() for _ in range(min(batch, budget - len(points)))]
-        space = list(zip(names, bounds, strict=True))
-        xs = [tuple(float(t.suggest_float(n, lo, hi)) for n, (lo, hi) in space) for t in asked]
-        first = {store.key(x): k for k, x in reversed(list(enumerate(xs)))}
-        todo = sorted(k for key, k in first.items() if key not in store.cache)
-        if todo:
-            measured = run.measure([gait_at(base, names, xs[k]) for k in todo], cfg, trials)
-            for k, m in zip(todo, measured, strict=True):
-                store.add(xs[k], evaluation(m, objectives[0]))
-            simulated += len(todo)
-        for t, x in zip(asked, xs, strict=True):
-            m = store.cache[store.key(x)].metrics
-            losses = tuple(o.loss(m) for o in objectives)
-            v = violation(m, constraints)
-            if not single_penalty:
-                t.set_constraint("violation", v)  # feasible when <= 0
-            values = [losses[0] + 1e3 * v] if single_penalty else list(losses)
-            study.tell(t, values)
-            points.append(Point(x, m, losses, v))
-        if progress:
-            progress(len(points), budget, sum(p.feasible for p in points))
+    try:
+        while len(points) < budget:
+            asked = [study.ask() for _ in range(min(batch, budget - len(points)))]
+            space = list(zip(names, bounds, strict=True))
+            xs = [tuple(float(t.suggest_float(n, lo, hi)) for n, (lo, hi) in space) for t in asked]
+            first = {store.key(x): k for k, x in reversed(list(enumerate(xs)))}
+            todo = sorted(k for key, k in first.items() if key not in store.cache)
+            if todo:
+                measured = run.measure([gait_at(base, names, xs[k]) for k in todo], cfg, trials)
+                for k, m in zip(todo, measured, strict=True):
+                    store.add(xs[k], evaluation(m, objectives[0]))
+                simulated += len(todo)
+            for t, x in zip(asked, xs, strict=True):
+                m = store.cache[store.key(x)].metrics
+                losses = tuple(o.loss(m) for o in objectives)
+                v = violation(m, constraints)
+                if not single_penalty:
+                    t.set_constraint("violation", v)  # feasible when <= 0
+                values = [losses[0] + 1e3 * v] if single_penalty else list(losses)
+                study.tell(t, values)
+                points.append(Point(x, m, losses, v))
+            if progress:
+                progress(len(points), budget, sum(p.feasible for p in points))
+    finally:
+        if own:
+            run.close()
     return ParetoResult(
         names,
         tuple(objectives),

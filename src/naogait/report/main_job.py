@@ -12,8 +12,8 @@ from naogait.report.compare import explanation, table, verdict
 from naogait.robustness.report import RobustnessReport, robustness
 from naogait.sim.config import SimConfig
 
-#: The gaits of the thesis's chapter 7, compared by default.
-DEFAULT_GAITS = ("aldebaran", "double-support", "optimized")
+#: The gaits of the thesis's chapter 7 and naogait's fastest search result, compared by default.
+DEFAULT_GAITS = ("aldebaran", "double-support", "optimized", "fast")
 
 
 #: Perturbed trials per gait in the main job (``naogait robustness`` defaults to 200).
