@@ -10,6 +10,7 @@ import pytest
 from naogait.cli.main import main
 
 
+@pytest.mark.slow
 def test_compare_default_gaits(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     assert main(["compare", "--out", str(tmp_path), "--json", "--trials", "0"]) == 0
     info = json.loads(capsys.readouterr().out)

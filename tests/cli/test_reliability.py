@@ -182,6 +182,7 @@ def test_video_without_imageio_exits_2_naming_the_extra(
     _fails(capsys, ["simulate", "aldebaran", "--video", str(tmp_path / "w.mp4")], "naogait[video]")
 
 
+@pytest.mark.slow
 def test_ctrl_c_during_optimize_keeps_the_results(tmp_path: Path) -> None:
     """SIGINT during a search: one line saying the results are kept, exit 130."""
     out = tmp_path / "o"
