@@ -71,15 +71,32 @@ def test_stand(capsys: pytest.CaptureFixture[str]) -> None:
 @pytest.mark.slow
 def test_demo(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     """The main job of ``make demo``: model files, checks, and the comparison with its
-    robustness trials."""
-    code, _out, _ = _run(capsys, "demo", "--out", str(tmp_path / "b"), "--report", str(tmp_path))
+    robustness trials (fewer here; ``make demo`` runs 30 per gait and the push limits)."""
+    code, _out, _ = _run(
+        capsys,
+        "demo",
+        "--out",
+        str(tmp_path / "b"),
+        "--report",
+        str(tmp_path),
+        "--trials",
+        "6",
+        "--no-pushes",
+    )
     assert code == 0
     summary = json.loads((tmp_path / "b" / "summary.json").read_text())
     assert summary["mdh_vs_mujoco_max_error"] < 1e-9
     assert summary["stand_5s"]["height_drift_m"] < 5e-3
     table = json.loads((tmp_path / "table.json").read_text())
+    assert {r["gait"] for r in table["rows"]} == {
+        "aldebaran",
+        "double-support",
+        "optimized",
+        "fast",
+    }
     for row in table["rows"]:
-        assert 0.0 <= row["survival_rate"] <= 1.0 and row["max_push_forward_Ns"] > 0.0
+        assert 0.0 <= row["survival_rate"] <= 1.0 and row["robustness_trials"] == 6
+    assert "naogait-replay-data" in (tmp_path / "index.html").read_text()
 
 
 @pytest.mark.parametrize(

@@ -208,8 +208,8 @@ def test_ctrl_c_during_optimize_keeps_the_results(tmp_path: Path) -> None:
     )
     deadline = time.time() + 120
     while time.time() < deadline and not (
-        (out / "results.jsonl").exists() and (out / "results.jsonl").read_text().count("\n") >= 1
-    ):
+        (out / "results.jsonl").exists() and (out / "results.jsonl").read_text().count("\n") >= 2
+    ):  # in the search's steady state (a batch written), not during start-up
         time.sleep(0.2)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=120)

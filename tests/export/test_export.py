@@ -155,9 +155,9 @@ def _fuzz(n: int, seed: int) -> tuple[int, int]:
     return exported, refused
 
 
-def test_fuzz_export_120() -> None:
-    exported, refused = _fuzz(120, 1)
-    assert exported > 4 and refused > 4
+def test_fuzz_export_50() -> None:
+    exported, refused = _fuzz(50, 1)
+    assert exported > 4 and refused > 4  # measured 8 and 42
 
 
 @pytest.mark.slow

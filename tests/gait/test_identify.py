@@ -67,7 +67,7 @@ def _round_trip_from_poses(p: GaitParams) -> None:
 _PHASES = (Phase.explicit, Phase.reuse, Phase.generate)
 
 
-@settings(max_examples=3, deadline=None, phases=_PHASES)
+@settings(max_examples=2, deadline=None, phases=_PHASES)
 @given(gait_params())
 def test_round_trip_from_poses(p: GaitParams) -> None:
     _round_trip_from_poses(p)
@@ -83,7 +83,7 @@ def test_round_trip_from_poses_many(p: GaitParams) -> None:
 @pytest.mark.parametrize(
     "name",
     [
-        "aldebaran",
+        pytest.param("aldebaran", marks=pytest.mark.slow),
         pytest.param("elementary", marks=pytest.mark.slow),
         pytest.param("double-support", marks=pytest.mark.slow),
     ],

@@ -53,3 +53,18 @@ def test_malformed_ray_address(address: str) -> None:
     pytest.importorskip("ray")
     with pytest.raises(ParameterError, match="expects HOST:PORT"):
         executor("ray", 2, address)
+
+
+def test_what_a_worker_process_receives_pickles() -> None:
+    """The local backend sends settings to worker processes: they must survive pickle
+    (read-only tables included) unchanged."""
+    import pickle
+
+    import naogait.optimize.executors  # noqa: F401  (registers the mappingproxy reducer)
+    from naogait.control.config import ControllerConfig
+    from naogait.sim.config import SimConfig
+
+    for obj in (SimConfig(), SimConfig(controller=ControllerConfig()), TrialSet(3, seed=2)):
+        assert pickle.loads(pickle.dumps(obj)) == obj
+    params = resolve("aldebaran").params
+    assert pickle.loads(pickle.dumps(params)) == params

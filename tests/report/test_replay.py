@@ -82,6 +82,9 @@ def test_cli_replay_and_bad_paths(capsys: pytest.CaptureFixture[str], tmp_path: 
     out = tmp_path / "r.html"
     assert main(["simulate", "elementary", "--replay", str(out)]) == 0
     assert out.stat().st_size > 700_000 and "naogait-replay-data" in out.read_text()
+    walk = tmp_path / "w.html"
+    assert main(["walk", "--velocity", "0.05,0,10", "--duration", "2", "--replay", str(walk)]) == 0
+    assert "aldebaran walk" in walk.read_text()
     capsys.readouterr()
     for bad, why in (
         (tmp_path / "r.png", "must end in .html"),

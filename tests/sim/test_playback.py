@@ -157,3 +157,14 @@ def test_slowed_gaits_follow_the_model_over_a_grid() -> None:
         worst[k] = max(worst[k], zmp_rms_from_model(r, gait_dynamics(traj, jt)))
     assert max(worst.values()) < 5e-3
     assert worst[6.0] < worst[3.0]
+
+
+def test_the_lipm_and_fast_presets_walk() -> None:
+    """Through the pipeline (the lipm preset's own generator): lipm walks its metre (1.006 m
+    measured), fast its 1.54 m at 0.158 m/s, neither falls."""
+    from naogait.pipeline import run_many
+
+    lipm, fast = run_many(["lipm", "fast"], threads=2)
+    assert lipm.prepared.spec.generator == "lipm"
+    assert not lipm.sim.fell and 0.95 < lipm.sim.distance < 1.05
+    assert not fast.sim.fell and fast.sim.distance > 1.45 and fast.sim.speed > 0.15

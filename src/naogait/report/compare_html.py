@@ -212,7 +212,7 @@ def html_report(
 
     head = "".join(f"<th>{html.escape(c_)}</th>" for c_ in cols)
     body = "".join(
-        "<tr>" + "".join(f"<td>{fmt(r[c_])}</td>" for c_ in cols) + "</tr>" for r in rows
+        "<tr>" + "".join(f"<td>{fmt(r.get(c_))}</td>" for c_ in cols) + "</tr>" for r in rows
     )
     figs = "".join(f"<h3>{html.escape(cap)}</h3>{img}" for cap, img in figures(runs))
     if robust:
