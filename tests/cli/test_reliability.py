@@ -205,6 +205,10 @@ def test_ctrl_c_during_optimize_keeps_the_results(tmp_path: Path) -> None:
         stderr=subprocess.PIPE,
         text=True,
         env=dict(os.environ, PYTHONUNBUFFERED="1"),
+        # as from a terminal: a child inherits an *ignored* SIGINT (Python then never raises
+        # KeyboardInterrupt), and a test worker may have it ignored (a library an earlier test
+        # ran there can leave it so; seen in the slow suite): give the child the default
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     deadline = time.time() + 120
     while time.time() < deadline and not (
