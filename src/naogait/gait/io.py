@@ -132,7 +132,7 @@ def params_from_dict(
             f"misses the parameter(s) {', '.join(missing)}: name every parameter, or add "
             'base = "PRESET" (a preset or another gait file) to inherit the others',
         )
-    if with_steps:  # the plan gives these; keep valid placeholders from the base or defaults
+    if with_steps:  # the steps supersede these fields: fill them from the base or the defaults
         defaults = GaitParams()
         for key in PLAN_SUPERSEDED:
             kwargs.setdefault(key, getattr(defaults, key))
