@@ -19,10 +19,12 @@ from scipy.optimize import minimize
 from scipy.spatial.transform import Rotation
 
 from naogait.gait.presets import load
-from naogait.gait.trajectory import bryant_angles, generate, poses
+from naogait.gait.track import poses
+from naogait.gait.trajectory import generate
 from naogait.kinematics.coupled_ik import solve_coupled
 from naogait.kinematics.joints import support_is_left
 from naogait.kinematics.leg_ik import leg_fk
+from naogait.spatial import bryant_angles
 
 
 def main() -> None:

@@ -12,8 +12,9 @@ from __future__ import annotations
 import math
 import sys
 
-from naogait.engine.evaluate import engine_push_limits, engine_trials
+from naogait.engine.evaluate import engine_trials
 from naogait.engine.motion import straight
+from naogait.engine.pushes import engine_pushes
 from naogait.engine.run import engine_walk
 
 SPEEDS = {
@@ -59,12 +60,15 @@ def trials() -> dict[str, float]:
 
 
 def pushes() -> dict[str, float]:
-    lim = engine_push_limits(straight(0.07), 8.0, threads=2)
+    b = engine_pushes(straight(0.07), threads=2)
+    ratio = b.ratio()
     out: dict[str, float] = {}
-    for d, row in lim.items():
+    for d, row in b.limits.items():
         out[f"engine.push.{d}.min_Ns"] = min(row.values())
+        out[f"engine.push.{d}.min_ratio"] = min(ratio[d].values())
         for ph, v in row.items():
             out[f"engine.push.{d}.{ph}_Ns"] = v
+            out[f"engine.push.{d}.{ph}_bound_Ns"] = b.bounds_by_phase[ph][d]["N"]
     return out
 
 

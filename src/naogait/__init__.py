@@ -130,7 +130,7 @@ _API = {
     "EngineMotion": ("naogait.engine.motion", "EngineMotion"),
     "engine_walk": ("naogait.engine.run", "engine_walk"),
     "engine_trials": ("naogait.engine.evaluate", "engine_trials"),
-    "engine_push_limits": ("naogait.engine.evaluate", "engine_push_limits"),
+    "engine_pushes": ("naogait.engine.pushes", "engine_pushes"),
 }
 
 #: The public names: those of :data:`_API` and the version (one list: this table).

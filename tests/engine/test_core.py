@@ -14,7 +14,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from naogait.engine import core
+from naogait.engine import core, pattern, steps
 from naogait.engine.params import EngineParams, engine_params_from_dict
 from naogait.errors import ParameterError
 
@@ -28,15 +28,24 @@ def _engine(**kw: float) -> core.WalkEngine:
     return core.WalkEngine(p, LIMITS, CENTROID, COM)
 
 
-def test_the_source_is_python_2_7() -> None:
-    tree = ast.parse(inspect.getsource(core))
+@pytest.mark.parametrize("module", [core, steps, pattern])
+def test_the_source_is_python_2_7(module: object) -> None:
+    tree = ast.parse(inspect.getsource(module))  # type: ignore[arg-type]
     banned = (ast.JoinedStr, ast.AnnAssign, ast.NamedExpr, ast.Nonlocal, ast.MatMult)
+    allowed = {"division", "math", "dcm_zmp", "lipm_step", *steps.__dict__}
     for node in ast.walk(tree):
         assert not isinstance(node, banned), ast.dump(node)
         if isinstance(node, ast.FunctionDef):
             assert node.returns is None and all(x.annotation is None for x in node.args.args)
         if isinstance(node, ast.Import | ast.ImportFrom):
-            assert {n.name for n in node.names} <= {"division", "math"}
+            assert {n.name for n in node.names} <= allowed  # math, and the engine's own files
+        if isinstance(node, ast.ImportFrom) and node.module:
+            assert node.module in {
+                "naogait.engine.steps",
+                "naogait.engine.pattern",
+                "steps",
+                "pattern",
+            }
         if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name):
             assert not (node.value.id == "math" and node.attr == "isfinite")  # not in 2.7
 
@@ -53,6 +62,25 @@ def test_forward_walking_is_periodic_at_the_commanded_speed() -> None:
     assert all(a != b for a, b in pairwise(sides))  # left, right, ...
 
 
+@pytest.mark.parametrize(("vy", "turn_deg"), [(0.1, 0.0), (-0.11, 0.0), (0.0, 30.0), (0.0, -45.0)])
+def test_sideways_and_turning_strides_follow_the_command(vy: float, turn_deg: float) -> None:
+    """Sideways, one step opens the stance and the next closes it to the narrowest allowed;
+    turning, the sole on the turn's side turns and the other one follows (1e-6 m, 1e-9 rad)."""
+    e = _engine()
+    warn = e.command(0.0, vy, math.radians(turn_deg))
+    assert warn == []
+    vy = e.cmd[1]
+    for _ in range(1000):
+        e.tick(None)
+    T = e.p["step_time"]
+    a, b = e.steps[-3], e.steps[-1]  # one stride of the same foot
+    assert abs(steps.wrap(b[3] - a[3]) - 2 * T * math.radians(turn_deg)) < 1e-9
+    if turn_deg == 0.0:
+        assert abs((b[2] - a[2]) / (2 * T) - vy) < 1e-6
+        seps = sorted(abs(s[2] - r[2]) for s, r in pairwise(e.steps[-4:]))
+        assert seps[0] == pytest.approx(steps.MIN_SEPARATION + steps.SEPARATION_MARGIN, abs=1e-6)
+
+
 @settings(max_examples=25, deadline=None)
 @given(st.floats(-0.2, 0.4), st.floats(-0.3, 0.3), st.floats(-2.5, 2.5))
 def test_footsteps_stay_within_the_step_limits_and_never_cross(
@@ -65,11 +93,11 @@ def test_footsteps_stay_within_the_step_limits_and_never_cross(
     feet = {"left": [0.0, 0.05, 0.0], "right": [0.0, -0.05, 0.0]}
     for side, x, y, yaw in e.steps:
         other = feet["right" if side == "left" else "left"]
-        rx, ry = core._rot(-other[2], x - other[0], y - other[1])
+        rx, ry = steps.rot(-other[2], x - other[0], y - other[1])
         out = ry if side == "left" else -ry
         assert -LIMITS["backward"] - 1e-9 <= rx <= LIMITS["forward"] + 1e-9
-        assert core.MIN_SEPARATION - 1e-9 <= out <= LIMITS["separation"] + 1e-9
-        assert abs(core._wrap(yaw - other[2])) <= LIMITS["turn"] + 1e-9
+        assert steps.MIN_SEPARATION - 1e-9 <= out <= LIMITS["separation"] + 1e-9
+        assert abs(steps.wrap(yaw - other[2])) <= LIMITS["turn"] + 1e-9
         feet[side] = [x, y, yaw]
 
 
@@ -77,7 +105,10 @@ def test_commands_are_clipped_with_a_warning() -> None:
     e = _engine()
     assert e.command(0.1, 0.0, 0.0) == []
     warn = e.command(5.0, float("nan"), -9.0)
-    assert e.cmd == [0.3, 0.0, -1.0] and len(warn) == 3 and "not a number" in warn[1]
+    assert e.cmd == pytest.approx([0.3 / math.sqrt(2), 0.0, -1.0 / math.sqrt(2)], abs=1e-12)
+    assert len(warn) == 4 and "not a number" in warn[1] and "scaled down" in warn[3]
+    # sideways, a stride opens to 0.155 m and closes to 0.088 m: 0.1196 m/s at 0.28-s steps
+    assert len(e.command(0.0, 0.12, 0.0)) == 1 and e.cmd[1] == pytest.approx(0.067 / 0.56)
 
 
 def test_a_pushed_capture_point_moves_the_next_step() -> None:
@@ -100,3 +131,50 @@ def test_parameters_are_checked() -> None:
         EngineParams(latency=0.015)
     with pytest.raises(ParameterError, match="unknown key"):
         engine_params_from_dict({"step_tim": 0.3})
+
+
+def test_standing_steers_the_capture_point_back() -> None:
+    """A robot standing 1 cm off the pattern (a calibration error, all bias) does not walk the
+    pattern away: it stays within 5 mm of the feet's middle over 3 s (1 mm: the bias)."""
+    e = _engine()
+    for _ in range(300):
+        meas = [e.c[0] + 0.01, e.c[1] - 0.01, 0.0, 0.0, 20.0, 20.0, 0.0]
+        e.tick(meas)
+    mid = e._between()
+    assert math.hypot(e.c[0] - mid[0], e.c[1] - mid[1]) < 0.005
+    assert e.bias[0] == pytest.approx(0.01, abs=1e-3) and e.bias[1] == pytest.approx(
+        -0.01, abs=1e-3
+    )
+
+
+def test_short_strides_raise_the_planned_speed_until_a_step_must_catch() -> None:
+    """Strides that make 0.08 of a commanded 0.1 m/s add 0.3 of the missing 0.02 m/s per step
+    (up to SPEED_FIX_MAX); a step shortened to catch halves the correction (1e-12 m/s)."""
+    e = _engine()
+    e.command(0.1, 0.0, 0.0)
+    T = e.p["step_time"]
+    e.steps = [
+        ("left", 0.0, 0.05, 0.0),
+        ("right", 0.0, -0.05, 0.0),
+        ("left", 0.08 * 2 * T, 0.05, 0.0),
+    ]
+    e.exchanges = [0.0, T, 2 * T]
+    e.speed_fix = steps.speed_fix(e.speed_fix, e.cmd, e.steps, e.exchanges, False)
+    assert e.speed_fix[0] == pytest.approx(steps.SPEED_GAIN * 0.02, abs=1e-12)
+    e.speed_fix = steps.speed_fix(e.speed_fix, e.cmd, e.steps, e.exchanges, True)
+    assert e.speed_fix[0] == pytest.approx(steps.SPEED_GAIN * 0.01, abs=1e-12)
+
+
+def test_it_walks_to_a_pose_and_stops() -> None:
+    """walk_to (NAOqi's moveTo): the feet's middle ends within 2 cm and 0.05 rad of the pose,
+    standing, and no command beyond half the engine's speeds was used."""
+    e = _engine()
+    e.walk_to(0.5, 0.2, math.radians(60.0))
+    fastest = 0.0
+    for _ in range(3000):
+        e.tick(None)
+        fastest = max(fastest, abs(e.cmd[0]) / e.p["max_vx"])
+    a, b = e.feet["left"], e.feet["right"]
+    assert e.mode == core.STAND and e.goal is None and fastest <= core.GOAL_SPEED + 1e-12
+    assert math.hypot((a[0] + b[0]) / 2 - 0.5, (a[1] + b[1]) / 2 - 0.2) < 0.02
+    assert abs(steps.wrap((a[2] + b[2]) / 2 - math.radians(60.0))) < 0.05

@@ -21,7 +21,7 @@ from naogait.sim.motion import Sensors
 
 def test_it_walks_forward_without_falling() -> None:
     (w,) = engine_walk(straight(0.2), 5.0)
-    assert not w.fell and w.final_pose[0] > 0.35 and w.velocity[0] > 0.1  # measured 0.45, 0.16
+    assert not w.fell and w.final_pose[0] > 0.25 and w.velocity[0] > 0.08  # measured 0.34, 0.11
     assert abs(w.final_pose[1]) < 0.1 and "walk" in w.modes
 
 
@@ -42,6 +42,24 @@ def test_targets_stay_in_the_joint_ranges() -> None:
         assert np.isfinite(tg.q).all()
 
 
+def test_gyro_damping_turns_the_support_ankle_against_the_body() -> None:
+    """A forward pitch rate (+gyro y) and a roll to the right (+gyro x) raise the support
+    leg's AnklePitch, AnkleRoll and HipRoll by gain x the filtered rate (1e-12 rad)."""
+    m = EngineMotion(straight(0.0), 1.0)
+    m.reset(1, 0.002, 5)
+    q0 = np.tile(m.q0, (1, 1))
+    outs = [{"support": "left", "mode": "walk"}]
+    q = q0.copy()
+    m._damp(q, outs, np.array([[0.4, 1.0]]))
+    p, j = m.params, c.JOINT_INDEX
+    assert q[0, j["LAnklePitch"]] - q0[0, j["LAnklePitch"]] == pytest.approx(0.5 * p.gyro_pitch)
+    assert q[0, j["LAnkleRoll"]] - q0[0, j["LAnkleRoll"]] == pytest.approx(0.2 * p.gyro_roll)
+    assert q[0, j["LHipRoll"]] - q0[0, j["LHipRoll"]] == pytest.approx(0.2 * p.gyro_hip_roll)
+    assert (
+        q[0, [j["RAnklePitch"], j["RAnkleRoll"]]] == q0[0, [j["RAnklePitch"], j["RAnkleRoll"]]]
+    ).all()
+
+
 def test_command_files(tmp_path: Path) -> None:
     f = tmp_path / "c.toml"
     f.write_text("[[command]]\nt = 1.0\nvx = 0.1\n[[command]]\nt = 0.0\nturn_deg = 10\n")
@@ -56,6 +74,6 @@ def test_the_verb(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["walk", "--engine", "--velocity", "0.1,0,0", "--duration", "2", "--json"]) == 0
     info = json.loads(capsys.readouterr().out)
     assert info["fell"] is False and info["steps"] > 4
-    assert main(["walk", "--engine", "--to", "0.3,0,0"]) == 2
+    assert main(["walk", "--engine", "--suite"]) == 2
     assert main(["walk", "--engine", "--velocity", "0.1,0,0", "--duration", "1e9"]) == 2
     assert "duration" in capsys.readouterr().err

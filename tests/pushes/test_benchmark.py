@@ -21,7 +21,7 @@ from naogait.model.inertial import TOTAL_MASS
 from naogait.model.posture import posture
 from naogait.pipeline import prepare
 from naogait.pushes.benchmark import benchmark, bisect_limits
-from naogait.pushes.bounds import _hull
+from naogait.pushes.bounds import hull
 from naogait.pushes.capturability import Pendulum, ray_reach
 from naogait.sim.config import SimConfig
 from naogait.sim.controls import add_push
@@ -47,7 +47,7 @@ def test_a_standing_robot_survives_about_its_zero_step_bound() -> None:
         T = np.eye(4)
         T[:3, :3], T[:3, 3] = d.site_xmat[sid].reshape(3, 3), d.site_xpos[sid]
         feet.append(sole_corners(T[None], side)[0])  # type: ignore[arg-type]
-    poly = _hull(np.vstack(feet))
+    poly = hull(np.vstack(feet))
     pend = Pendulum(TOTAL_MASS, float(com[2]), 0.5)
     bound = {k: TOTAL_MASS * pend.omega * ray_reach(poly, com[:2], a) for k, a in DIRS.items()}
     duration, n = 2.0, round(2.0 / cfg.timestep) + 1

@@ -8,13 +8,13 @@ import sys
 from naogait.cli.common import (
     UsageError,
     add_force,
-    add_gait_arg,
     add_sim_args,
     add_threads,
     output_dir,
     sim_config,
     to_json,
 )
+from naogait.cli.engine_args import add_engine_args, engine_setup
 from naogait.cli.outputs import new_dir
 
 
@@ -29,7 +29,7 @@ def _names(text: str, valid: tuple[str, ...], what: str) -> tuple[str, ...]:
 def add_arguments(p: argparse.ArgumentParser) -> None:
     from naogait.pushes.benchmark import BENCHMARK_PHASES, DIRECTIONS, DURATION, PHASES
 
-    add_gait_arg(p)
+    add_engine_args(p, "preset or a .toml gait or plan file (or --engine)")
     p.add_argument(
         "--phases",
         default=",".join(BENCHMARK_PHASES),
@@ -57,18 +57,21 @@ def run(args: argparse.Namespace) -> int:
     phases = _names(args.phases, tuple(PHASES), "--phases: unknown phase")
     dirs = _names(args.directions, tuple(DIRECTIONS), "--directions: unknown direction")
     check_duration(args.duration)
+    eng = engine_setup(args, "pushes")
     cfg = sim_config(args)
     out = output_dir(args.out, args.force, "--out") if args.out else None
-    g = prepare(args.gait)
-    b = benchmark(
-        g,
-        cfg,
-        phases,
-        {d: DIRECTIONS[d] for d in dirs},
-        args.duration,
-        args.threads,
-        lambda msg: print(f"naogait: {msg}", file=sys.stderr),
-    )
+    report = lambda msg: print(f"naogait: {msg}", file=sys.stderr)  # noqa: E731
+    directions = {d: DIRECTIONS[d] for d in dirs}
+    if eng is not None:
+        from naogait.engine.pushes import engine_pushes
+
+        commands, params, name = eng
+        b = engine_pushes(
+            commands, params, cfg, phases, directions, args.duration, args.threads, report, name
+        )
+    else:
+        g = prepare(args.gait)
+        b = benchmark(g, cfg, phases, directions, args.duration, args.threads, report)
     text = to_json(b.summary())
     if out is not None:
         from naogait.files import write_atomic
@@ -81,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(text)
         return 0
-    print(f"{g.name} ({b.run}): largest survived push [N s] (LIPM bound, any number of steps)")
+    print(f"{b.gait} ({b.run}): largest survived push [N s] (LIPM bound, any number of steps)")
     width = max(len(d) for d in dirs)
     print(" " * (width + 2) + "  ".join(f"{ph:>20}" for ph in phases))
     for d in dirs:

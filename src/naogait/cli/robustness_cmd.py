@@ -5,11 +5,10 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from naogait.cli.common import (
     add_force,
-    add_gait_arg,
     add_seed,
     add_sim_args,
     add_threads,
@@ -18,18 +17,19 @@ from naogait.cli.common import (
     sim_config,
     to_json,
 )
+from naogait.cli.engine_args import add_engine_args, engine_setup
 from naogait.cli.outputs import new_dir
 
 if TYPE_CHECKING:
-    from naogait.pipeline import Prepared
     from naogait.robustness.perturbations import Perturbations
+    from naogait.robustness.report import RobustnessReport
     from naogait.sim.config import SimConfig
 
 TRIALS_FILE = "trials.jsonl"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    add_gait_arg(p)
+    add_engine_args(p, "preset or a .toml gait or plan file (or --engine: 10-s walks)")
     p.add_argument("--trials", type=int, default=200, help="perturbed simulations (default 200)")
     add_seed(p, "the perturbations")
     add_threads(p)
@@ -51,44 +51,58 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from naogait.pipeline import prepare
     from naogait.robustness.perturbations import Perturbations, load_perturbations
 
     pert = load_perturbations(args.perturbations) if args.perturbations else Perturbations()
+    eng = engine_setup(args, "robustness")
     cfg = sim_config(args)
     out = None
     if args.out:
-        resume = (Path(args.out) / TRIALS_FILE).exists()
+        resume = eng is None and (Path(args.out) / TRIALS_FILE).exists()
         out = output_dir(args.out, args.force or resume, "--out")
-    g = prepare(args.gait)
     if out is None:
-        return _report(args, g, pert, cfg, None)
+        return _report(args, _measure(args, eng, pert, cfg, None), cfg)
     with new_dir(out):
-        return _report(args, g, pert, cfg, out)
+        return _report(args, _measure(args, eng, pert, cfg, out), cfg, out)
 
 
-def _report(
-    args: argparse.Namespace, g: Prepared, pert: Perturbations, cfg: SimConfig, out: Path | None
-) -> int:
-    from naogait.files import write_atomic
+def _measure(
+    args: argparse.Namespace,
+    eng: tuple[Any, Any, str] | None,
+    pert: Perturbations,
+    cfg: SimConfig,
+    out: Path | None,
+) -> RobustnessReport:
+    """The trials and push limits of the GAIT (resumable from --out) or of the engine."""
+    log = lambda msg: print(f"naogait: {msg}", file=sys.stderr)  # noqa: E731
+    if eng is not None:
+        from naogait.engine.evaluate import engine_robustness
+
+        commands, params, name = eng
+        return engine_robustness(
+            commands, args.trials, args.seed, pert, params, cfg, args.threads,
+            not args.no_pushes, log, name,
+        )  # fmt: skip
+    from naogait.pipeline import prepare
     from naogait.robustness.report import robustness
 
     keep = out / TRIALS_FILE if out is not None else None
+    g = prepare(args.gait)
     try:
-        rep = robustness(
-            g,
-            args.trials,
-            args.seed,
-            pert,
-            cfg,
-            args.threads,
-            not args.no_pushes,
-            lambda msg: print(f"naogait: {msg}", file=sys.stderr),
-            keep,
+        return robustness(
+            g, args.trials, args.seed, pert, cfg, args.threads, not args.no_pushes, log, keep
         )
     except KeyboardInterrupt as exc:
         raise interrupted(exc, keep, "perturbed trials") from None
-    info = rep.summary() | {"run": "closed loop" if cfg.controller else "open loop"}
+
+
+def _report(
+    args: argparse.Namespace, rep: RobustnessReport, cfg: SimConfig, out: Path | None = None
+) -> int:
+    from naogait.files import write_atomic
+
+    run = "engine" if args.engine else "closed loop" if cfg.controller else "open loop"
+    info = rep.summary() | {"run": run}
     text = to_json(info)
     if out is not None:
         write_atomic(out / "robustness.json", text)
@@ -101,7 +115,7 @@ def _report(
         return 0
     lo, hi = rep.survival_ci95
     print(
-        f"{g.name}: survived {rep.survived}/{rep.trials} perturbed trials "
+        f"{rep.name}: survived {rep.survived}/{rep.trials} perturbed trials "
         f"({100 * rep.survival_rate:.0f} %, 95 % CI {100 * lo:.0f}-{100 * hi:.0f} %); "
         f"failures: {_failures(rep.failures())}"
     )

@@ -195,15 +195,26 @@ def _run_engine(args: argparse.Namespace) -> int:
     import sys
 
     from naogait.engine.params import EngineParams, load_engine_params
-    from naogait.engine.run import engine_walk, load_commands
+    from naogait.engine.run import MAX_DURATION, engine_walk, load_commands
 
     if not args.engine:
         raise UsageError("walk: --commands and --engine-config go with --engine")
-    if args.to or args.suite:
-        raise UsageError("walk: --engine takes --velocity VX,VY,W --duration S or --commands FILE")
+    if args.suite:
+        raise UsageError("walk: --engine takes --velocity, --to or --commands (not --suite)")
     if args.controller or args.closed_loop:
         raise UsageError("walk: --engine closes its own loop (no --closed-loop)")
-    if args.commands:
+    goal = None
+    params = load_engine_params(args.engine_config) if args.engine_config else EngineParams()
+    if args.to:
+        x, y, yaw = parse_triple(args.to, "--to")
+        goal = (x, y, math.radians(yaw))
+        commands = [(0.0, 0.0, 0.0, 0.0), (0.5, 0.0, 0.0, 0.0)]
+        # a quarter of the engine's speeds on average (the pose controller slows down near
+        # the pose), and 12 s to settle
+        need = math.hypot(x, y) / (0.25 * max(params.max_vx, 1e-3))
+        need += abs(goal[2]) / (0.25 * max(params.max_turn, 1e-3)) + 12.0
+        duration = args.duration if args.duration is not None else min(need, MAX_DURATION)
+    elif args.commands:
         commands = load_commands(args.commands)
         duration = args.duration if args.duration is not None else commands[-1][0] + 4.0
     else:
@@ -212,11 +223,12 @@ def _run_engine(args: argparse.Namespace) -> int:
         vx, vy, om = parse_triple(args.velocity, "--velocity")
         commands = [(0.0, 0.0, 0.0, 0.0), (0.5, vx, vy, math.radians(om))]
         duration = args.duration + 0.5
-    params = load_engine_params(args.engine_config) if args.engine_config else EngineParams()
     cfg = sim_config(args)
     out = output_dir(args.out, args.force, "--out") if args.out else None
-    (w,) = engine_walk(commands, duration, params, cfg)
+    (w,) = engine_walk(commands, duration, params, cfg, goal=goal)
     info = w.summary()
+    if goal is not None:
+        info["goal"] = {"x_m": goal[0], "y_m": goal[1], "yaw_deg": math.degrees(goal[2])}
     text = to_json(info)
     if out is not None:
         write_dir(out)
@@ -229,6 +241,11 @@ def _run_engine(args: argparse.Namespace) -> int:
     x, y, th = w.final_pose
     vx, vy, om = w.velocity
     fall = f"fell at {w.t_fall:.2f} s" if w.fell else "no fall"
+    if goal is not None:
+        off = math.hypot(x - goal[0], y - goal[1])
+        turn = math.degrees(math.remainder(th - goal[2], 2 * math.pi))
+        fall += f"; {off * 100:.1f} cm and {turn:+.1f} deg from the pose asked for"
+        fall += "" if "stop" in w.modes else " (still walking: give a longer --duration)"
     print(
         f"engine walk, {len(w.footsteps)} steps in {duration:.1f} s: ended at ({x:.3f}, {y:.3f} m, "
         f"{math.degrees(th):.1f} deg), last 2 s at ({vx:.3f}, {vy:.3f} m/s, "

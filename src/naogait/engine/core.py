@@ -6,44 +6,55 @@ what the robot measured into the poses of the torso and the two soles for the ne
 its odometry frame (the floor, x forward and y left of where it started); the inverse
 kinematics and the servos are the caller's (:mod:`naogait.engine.motion`).
 
-How it walks (docs/engine.md):
-
-* **The pattern** is a linear inverted pendulum (LIPM) of the CoM at constant height, its ZMP
-  on the stance sole's centroid during a step (the support exchange is instant, as in the
-  RoboCup engines), integrated exactly every tick. Its state is pulled toward the measured CoM
-  state by ``feedback`` every tick, so a push moves the pattern with the robot.
-* **Footsteps** are chosen every tick from the pattern's capture point (DCM) ξ = c + ċ/ω: at
-  the end of the step it will be at ξ_T = p + (ξ − p) e^(ω t_left); the next foothold is put
-  where the next step's DCM offset b = (L_x / (e^(ωT) − 1), L_y / (e^(ωT) + 1)) — the offset
-  of periodic walking with steps L from the command — starts from it (Englsberger et al. 2015),
-  then clipped to the step limits (forward, backward, the soles' separation, the turn). A
-  push moves ξ, so the step moves with it: the capture step comes from the same law.
-* **Catching**: when the clipped foothold misses the wanted one by more than ``CATCH_MISS``,
-  the step is shortened (down to ``min_step_time``), which stops ξ from running away.
-* **The swing foot** is re-planned every tick from where it is and how fast it moves to its
-  landing pose with zero velocity (a cubic Hermite in the time left: C1 when the target moves
-  mid-swing, which a cycloid with fixed end points cannot be); its lift follows the thesis's
-  cycloidal law in the step's phase.
-* **The support exchange** comes from the feet: a swing foot whose FSRs carry ``contact_load``
-  at the planned time has landed (it is down at 90 % of the step, then pressed 4 mm into the
-  floor: sagging servos hold it above its target); one that has not is held down for up to
-  ``max_late``. (Landing earlier on an early contact breaks the capture-point prediction,
-  which assumes the step's full time: measured, the walk then drifts sideways and falls.)
-* **Modes**: stand, start (a weight shift onto the first stance foot: a constant ZMP in double
-  support that brings ξ where the first step wants it), walk, stop (the last step closes the
-  feet, then ξ is brought back between them), fallen (the caller crouches).
+How it walks — the pattern (a LIPM pulled toward the measured CoM), footsteps from the capture
+point every tick, catching, the swing foot re-targeted with C1 continuity, the support
+exchange from the FSRs, the modes — is in docs/engine.md; the step geometry is
+:mod:`naogait.engine.steps`.
 """
 
 import math
 
+try:
+    from naogait.engine.pattern import dcm_zmp, lipm_step
+    from naogait.engine.steps import (
+        MIN_SEPARATION,
+        clip,
+        clip_command,
+        hermite,
+        nominal_step,
+        rot,
+        speed_fix,
+        wrap,
+    )
+except ImportError:  # on the robot: the engine's files side by side
+    from pattern import dcm_zmp, lipm_step  # type: ignore[no-redef,import-not-found]
+    from steps import (  # type: ignore[no-redef,import-not-found]
+        MIN_SEPARATION,
+        clip,
+        clip_command,
+        hermite,
+        rot,
+        speed_fix,
+        wrap,
+    )
+
 GRAVITY = 9.81
 CYCLE = 0.01
 STAND, START, WALK, STOP, FALLEN = "stand", "start", "walk", "stop", "fallen"
+#: Walking to a pose: the command per unit of its error [1/s], and the error [m, rad] at
+#: which the pose is reached.
+GOAL_GAIN = 0.5
+#: ... at most this share of each of the engine's speeds.
+GOAL_SPEED = 0.5
+GOAL_TOLERANCE = (0.02, 0.05)
 #: A clipped foothold that misses the wanted one by more than this [m] shortens the step.
 CATCH_MISS = 0.01
 #: How fast the engine learns the slow difference between measured and planned CoM, per tick
 #: (a 1-s time constant).
 BIAS_RATE = 0.01
+#: ... and standing (a 0.1-s time constant): a feedback that chased a calibration error would
+#: walk the pattern away by feedback / BIAS_RATE times it.
+STAND_BIAS_RATE = 0.1
 #: The swing foot's horizontal motion ends at this fraction of the step (its descent at 1).
 HORIZONTAL = 0.8
 #: The swing foot is down at this fraction of the step, and pressed this far [m] at its end.
@@ -51,25 +62,13 @@ DOWN = 0.9
 PRESS = 0.004
 #: From this fraction of a step on, a swing foot the FSRs feel on the floor has landed.
 EARLY = 1.0
-#: The soles' separation below which they would touch (centre to centre) [m].
-MIN_SEPARATION = 0.085
+#: Standing, the capture point is steered to between the feet over this horizon [s]; a weight
+#: shift's last ticks keep at least this one.
+STAND_HORIZON = 0.3
+HORIZON_MIN = 0.02
+#: A step shortened below this share of ``step_time`` caught the robot.
+CAUGHT = 0.85
 _SIDES = ("left", "right")
-
-
-def _rot(yaw, x, y):
-    # type: (float, float, float) -> tuple[float, float]
-    c, s = math.cos(yaw), math.sin(yaw)
-    return c * x - s * y, s * x + c * y
-
-
-def _wrap(a):
-    # type: (float) -> float
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
-
-
-def _clip(x, lo, hi):
-    # type: (float, float, float) -> float
-    return max(lo, min(hi, x))
 
 
 class WalkEngine:
@@ -111,42 +110,55 @@ class WalkEngine:
         self.v = [0.0, 0.0]
         self.zmp = [mid[0], mid[1]]
         self.cmd = [0.0, 0.0, 0.0]
+        self.goal = None  # type: list[float] | None
         self.phase_t = 0.0
         self.time = 0.0
         self.steps = []  # type: list[tuple[str, float, float, float]]
         self.exchanges = []  # type: list[float]
         self.catching = False
+        self.target = (mid[0], mid[1])
         self.bias = [0.0, 0.0, 0.0, 0.0]
+        self.measured = False
+        self.speed_fix = [0.0, 0.0]
+        self.caught = False
 
     def command(self, vx, vy, turn):
         # type: (float, float, float) -> list[str]
         """Set the velocity command (vx, vy [m/s], turn [rad/s]) in the body frame, clipped to
-        the engine's speeds; returns a warning per clipped value (non-finite values are 0)."""
-        p = self.p
-        warn = []
-        out = []
-        for name, v, lo, hi in (
-            ("vx", vx, -p["max_vx_back"], p["max_vx"]),
-            ("vy", vy, -p["max_vy"], p["max_vy"]),
-            ("turn", turn, -p["max_turn"], p["max_turn"]),
-        ):
-            v = float(v)
-            if v != v or abs(v) == float("inf"):  # (math.isfinite is not in Python 2.7)
-                warn.append("%s is not a number: 0 used" % name)
-                v = 0.0
-            elif v < lo or v > hi:
-                warn.append("%s = %.4g clipped to [%.4g, %.4g]" % (name, v, lo, hi))
-                v = _clip(v, lo, hi)
-            out.append(v)
-        self.cmd = out
+        the engine's speeds and to what the step limits allow; returns a warning per clipped
+        value (non-finite values are 0) (:func:`naogait.engine.steps.clip_command`)."""
+        self.cmd, warn = clip_command([vx, vy, turn], self.p, self.lim)
         return warn
+
+    def walk_to(self, x, y, yaw):
+        # type: (float, float, float) -> None
+        """Walk to the pose (x, y [m], yaw [rad]) of the feet's middle in the odometry frame,
+        like NAOqi's moveTo: every tick the command is the pose's error in the body frame
+        times :data:`GOAL_GAIN` (clipped to the speeds), until it is within
+        :data:`GOAL_TOLERANCE`, where the engine stops."""
+        self.goal = [float(x), float(y), float(yaw)]
+
+    def _goal_command(self):
+        # type: () -> None
+        goal, a, b = self.goal or [0.0, 0.0, 0.0], self.feet["left"], self.feet["right"]
+        heading = math.atan2(math.sin(a[2]) + math.sin(b[2]), math.cos(a[2]) + math.cos(b[2]))
+        ex, ey = rot(-heading, goal[0] - (a[0] + b[0]) / 2.0, goal[1] - (a[1] + b[1]) / 2.0)
+        eyaw = wrap(goal[2] - heading)
+        if math.hypot(ex, ey) < GOAL_TOLERANCE[0] and abs(eyaw) < GOAL_TOLERANCE[1]:
+            self.goal = None
+            ex = ey = eyaw = 0.0
+        slow = dict(self.p)  # walking to a pose: at most GOAL_SPEED of each speed
+        for k in ("max_vx", "max_vx_back", "max_vy", "max_turn"):
+            slow[k] = GOAL_SPEED * self.p[k]
+        want = [GOAL_GAIN * ex, GOAL_GAIN * ey, GOAL_GAIN * eyaw]
+        self.cmd, _ = clip_command(want, slow, self.lim)
 
     # --- geometry ----------------------------------------------------------------------------
     def _point(self, side, pose):
         # type: (str, list[float]) -> tuple[float, float]
         """The ZMP point (the sole centroid) of a sole at ``pose``."""
         cx, cy = self.centroid[0], self.centroid[1] if side == "left" else -self.centroid[1]
-        dx, dy = _rot(pose[2], cx, cy)
+        dx, dy = rot(pose[2], cx, cy)
         return pose[0] + dx, pose[1] + dy
 
     def _between(self):
@@ -158,26 +170,32 @@ class WalkEngine:
     def _pattern(self, dt):
         # type: (float) -> None
         """The LIPM over ``dt`` with the ZMP fixed at self.zmp (exact)."""
-        w = self.omega
-        ch, sh = math.cosh(w * dt), math.sinh(w * dt)
-        for i in range(2):
-            d = self.c[i] - self.zmp[i]
-            self.c[i], self.v[i] = (
-                self.zmp[i] + d * ch + self.v[i] / w * sh,
-                d * w * sh + self.v[i] * ch,
-            )
+        self.c, self.v = lipm_step(self.c, self.v, self.zmp, self.omega, dt)
 
-    def _offset(self, swing, yaw):
-        # type: (str, float) -> tuple[float, float]
-        """The DCM offset b at the start of the next step (its stance the foot now swinging),
-        in the world: periodic walking with the command's steps."""
+    def _nominal(self, swing, st):
+        # type: (str, list[float]) -> list[float]
+        """Where the command (and the learnt speed correction, except while walking to a pose)
+        puts the ``swing`` sole from the other sole at ``st``
+        (:func:`naogait.engine.steps.nominal_step`)."""
+        v = [self.cmd[0] + self.speed_fix[0], self.cmd[1] + self.speed_fix[1], self.cmd[2]]
+        if self.goal is not None:  # walking to a pose: its own loop closes on the position
+            v = list(self.cmd)
+        return nominal_step(swing, st, v, self.p["step_time"], self.p["width"], self.lim)
+
+    def _offset(self, stance, pose):
+        # type: (str, list[float]) -> tuple[float, float]
+        """The DCM offset b at the start of a step on the ``stance`` sole at ``pose`` such that
+        the command's next two steps repeat (b = (L1 e^(wT) + L2) / (e^(2wT) - 1) with L1, L2
+        the ZMP points' steps), in the world."""
         e = math.exp(self.omega * self.p["step_time"])
-        T = self.p["step_time"]
-        sgn = -1.0 if swing == "left" else 1.0  # from the left foot the next step goes right
-        lx = self.cmd[0] * T
-        # the ZMP points (sole centroids) are the soles' separation plus the centroids' offsets
-        ly = sgn * (self.p["width"] + 2.0 * self.centroid[1]) + self.cmd[1] * T
-        return _rot(yaw, lx / (e - 1.0), ly / (e + 1.0))
+        other = "left" if stance == "right" else "right"
+        f1 = self._nominal(other, pose)
+        f2 = self._nominal(stance, f1)
+        z0, z1, z2 = self._point(stance, pose), self._point(other, f1), self._point(stance, f2)
+        return (
+            ((z1[0] - z0[0]) * e + z2[0] - z1[0]) / (e * e - 1.0),
+            ((z1[1] - z0[1]) * e + z2[1] - z1[1]) / (e * e - 1.0),
+        )
 
     def _foothold(self):
         # type: () -> tuple[list[float], float]
@@ -187,24 +205,22 @@ class WalkEngine:
         st = self.feet[self.stance]
         w = self.omega
         left_t = max(self.T - self.t_step, 0.0)
-        turn = _clip(self.cmd[2] * self.p["step_time"], -self.lim["turn"], self.lim["turn"])
-        yaw = st[2] + turn
+        nominal = self._nominal(swing, st)
         xi = [self.c[i] + self.v[i] / w for i in range(2)]
         grow = math.exp(w * left_t)
         xi_T = [self.zmp[i] + (xi[i] - self.zmp[i]) * grow for i in range(2)]
-        bx, by = self._offset(swing, yaw)
+        bx, by = self._offset(swing, nominal)
         zx, zy = xi_T[0] - bx, xi_T[1] - by  # the wanted ZMP point of the next stance
-        cx, cy = self.centroid[0], self.centroid[1] if swing == "left" else -self.centroid[1]
-        ox, oy = _rot(yaw, cx, cy)
-        want = [zx - ox, zy - oy]
+        zero = self._point(swing, [0.0, 0.0, nominal[2]])
+        want = [zx - zero[0], zy - zero[1]]
         # clip in the stance sole's frame
-        rx, ry = _rot(-st[2], want[0] - st[0], want[1] - st[1])
+        rx, ry = rot(-st[2], want[0] - st[0], want[1] - st[1])
         out_sign = 1.0 if swing == "left" else -1.0
-        rx_c = _clip(rx, -self.lim["backward"], self.lim["forward"])
-        ry_c = out_sign * _clip(out_sign * ry, MIN_SEPARATION, self.lim["separation"])
+        rx_c = clip(rx, -self.lim["backward"], self.lim["forward"])
+        ry_c = out_sign * clip(out_sign * ry, MIN_SEPARATION, self.lim["separation"])
         miss = math.hypot(rx - rx_c, ry - ry_c)
-        gx, gy = _rot(st[2], rx_c, ry_c)
-        return [st[0] + gx, st[1] + gy, yaw], miss
+        gx, gy = rot(st[2], rx_c, ry_c)
+        return [st[0] + gx, st[1] + gy, nominal[2]], miss
 
     # --- the tick ------------------------------------------------------------------------------
     def tick(self, meas=None):
@@ -220,14 +236,20 @@ class WalkEngine:
         if meas is not None:
             if meas[6] > p["fall_tilt"]:
                 self.mode = FALLEN
-            # the slow part of the difference (the servos' sag, the estimate's bias) is learnt,
-            # the fast part (a push, a slip) pulls the pattern with the robot
-            k, beta = p["feedback"], BIAS_RATE
+            # the slow part of the difference (the servos' sag, the joints' calibration, the
+            # estimate's bias) is learnt, the fast part (a push, a slip) pulls the pattern with
+            # the robot; standing, where the difference is all bias, it is learnt at once
+            k, beta = p["feedback"], (STAND_BIAS_RATE if self.mode == STAND else BIAS_RATE)
+            if not self.measured:
+                self.measured = True
+                self.bias = [meas[0] - self.c[0], meas[1] - self.c[1], 0.0, 0.0]
             for i in range(2):
                 self.bias[i] += beta * (meas[i] - self.c[i] - self.bias[i])
                 self.bias[2 + i] += beta * (meas[2 + i] - self.v[i] - self.bias[2 + i])
                 self.c[i] += k * (meas[i] - self.bias[i] - self.c[i])
                 self.v[i] += k * (meas[2 + i] - self.bias[2 + i] - self.v[i])
+        if self.goal is not None:
+            self._goal_command()
         moving = abs(self.cmd[0]) + abs(self.cmd[1]) + abs(self.cmd[2]) > 1e-6
         if self.mode == FALLEN:
             return self._out("double")
@@ -244,26 +266,33 @@ class WalkEngine:
         self.stance = "right" if swing == "left" else "left"
         self.mode, self.phase_t = START, 0.0
         st = self._point(self.stance, self.feet[self.stance])
-        bx, by = self._offset(self.stance, self.feet[self.stance][2])
+        bx, by = self._offset(self.stance, self.feet[self.stance])
         target = (st[0] + bx, st[1] + by)  # the ICP where the first step wants it
+        self.target = target
         self.zmp = self._dcm_zmp(target, p_time=self.p["start_time"])
 
     def _dcm_zmp(self, target, p_time):
         # type: (tuple[float, float], float) -> list[float]
         """The constant ZMP that brings the capture point to ``target`` in ``p_time`` [s],
         kept within the two soles' box."""
-        e = math.exp(self.omega * p_time)
-        xi = [self.c[i] + self.v[i] / self.omega for i in range(2)]
-        z = [(target[i] - xi[i] * e) / (1.0 - e) for i in range(2)]
         a = self._point("left", self.feet["left"])
         b = self._point("right", self.feet["right"])
-        lo = [min(a[i], b[i]) - 0.03 for i in range(2)]
-        hi = [max(a[i], b[i]) + 0.03 for i in range(2)]
-        return [_clip(z[i], lo[i], hi[i]) for i in range(2)]
+        return dcm_zmp(self.c, self.v, self.omega, target, p_time, (a, b))
 
     def _double(self, dt, moving):
         # type: (float, bool) -> dict[str, object]
+        """Both feet down: the ZMP is chosen every tick (clipped to the soles' box) so that the
+        capture point reaches its target when the phase ends (standing: a 0.3-s horizon), so a
+        measured state that differs from the plan is steered back instead of diverging."""
         self.phase_t += dt
+        if self.mode == START:
+            left = self.p["start_time"] - self.phase_t
+            self.zmp = self._dcm_zmp(self.target, max(left, HORIZON_MIN))
+        elif self.mode == STOP:
+            left = self.p["stop_time"] - self.phase_t
+            self.zmp = self._dcm_zmp(self._between(), max(left, HORIZON_MIN))
+        else:
+            self.zmp = self._dcm_zmp(self._between(), STAND_HORIZON)
         self._pattern(dt)
         if self.mode == START and self.phase_t >= self.p["start_time"]:
             self.mode, self.t_step, self.T = WALK, 0.0, self.p["step_time"]
@@ -272,9 +301,6 @@ class WalkEngine:
             self.zmp = list(self._point(self.stance, self.feet[self.stance]))
         elif self.mode == STOP and self.phase_t >= self.p["stop_time"]:
             self.mode = STAND
-            self.zmp = list(self._between())
-        elif self.mode == STAND:
-            self.zmp = list(self._between())
         return self._out("double")
 
     def _walk(self, dt, meas, moving):
@@ -286,6 +312,7 @@ class WalkEngine:
         else:
             target, miss = self._foothold()
         self.catching = miss > CATCH_MISS
+        self.caught = self.caught or self.T < CAUGHT * p["step_time"]
         if self.catching:  # shorten the step: the capture point grows less before the landing
             self.T = max(p["min_step_time"], self.T - 2.0 * dt)
         self.t_step += dt
@@ -303,19 +330,9 @@ class WalkEngine:
         # the foot is over its landing point at 80 % of the step, then goes down onto it (a foot
         # that touches early, on sagging servos, lands where it was meant to)
         left_t = max(HORIZONTAL * self.T - (self.t_step - dt), dt)
-        s = min(dt / left_t, 1.0)
-        h00, h10, h01 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s, -2 * s**3 + 3 * s**2
-        d00, d10, d01 = (
-            (6 * s**2 - 6 * s) / left_t,
-            3 * s**2 - 4 * s + 1,
-            (6 * s - 6 * s**2) / left_t,
-        )
         goal = list(target)
-        goal[2] = self.swing_pos[2] + _wrap(goal[2] - self.swing_pos[2])
-        for i in range(3):
-            x0, v0, x1 = self.swing_pos[i], self.swing_vel[i], goal[i]
-            self.swing_pos[i] = h00 * x0 + h10 * left_t * v0 + h01 * x1
-            self.swing_vel[i] = d00 * x0 + d10 * v0 + d01 * x1
+        goal[2] = self.swing_pos[2] + wrap(goal[2] - self.swing_pos[2])
+        self.swing_pos, self.swing_vel = hermite(self.swing_pos, self.swing_vel, goal, left_t, dt)
         # the cycloidal lift, on the floor at 90 % of the step, then pressed PRESS [m] into it
         # (sagging servos hold a foot above its target) until the FSRs feel it
         tau = min(self.t_step / (DOWN * self.T), 1.0)
@@ -326,9 +343,13 @@ class WalkEngine:
     def _exchange(self, swing, moving):
         # type: (str, bool) -> None
         """The swing foot has landed where it is: it becomes the stance foot."""
-        self.feet[swing] = [self.swing_pos[0], self.swing_pos[1], _wrap(self.swing_pos[2])]
+        self.feet[swing] = [self.swing_pos[0], self.swing_pos[1], wrap(self.swing_pos[2])]
         self.steps.append((swing, self.feet[swing][0], self.feet[swing][1], self.feet[swing][2]))
         self.exchanges.append(self.time)
+        self.speed_fix = speed_fix(
+            self.speed_fix, self.cmd, self.steps, self.exchanges, self.caught
+        )
+        self.caught = False
         old = self.stance
         self.stance = swing
         self.swing_pos, self.swing_vel, self.swing_z = list(self.feet[old]), [0.0] * 3, 0.0
@@ -342,8 +363,8 @@ class WalkEngine:
         # type: () -> bool
         """Are the feet side by side (the last step of a stop)?"""
         a, b = self.feet["left"], self.feet["right"]
-        dx, _ = _rot(-a[2], b[0] - a[0], b[1] - a[1])
-        return abs(dx) < 0.015 and abs(_wrap(a[2] - b[2])) < 0.05
+        dx, _ = rot(-a[2], b[0] - a[0], b[1] - a[1])
+        return abs(dx) < 0.015 and abs(wrap(a[2] - b[2])) < 0.05
 
     def _out(self, support):
         # type: (str) -> dict[str, object]
@@ -356,7 +377,7 @@ class WalkEngine:
             math.sin(feet["left"][2]) + math.sin(feet["right"][2]),
             math.cos(feet["left"][2]) + math.cos(feet["right"][2]),
         )
-        ox, oy = _rot(yaw, self.com_offset[0], self.com_offset[1])
+        ox, oy = rot(yaw, self.com_offset[0], self.com_offset[1])
         torso = [self.c[0] - ox, self.c[1] - oy, self.p["torso_height"], yaw]
         return {
             "torso": torso,

@@ -1,6 +1,7 @@
-"""The engine under the robustness trials and the push benchmark: perturbed worlds and pushes,
-with the same draws, perturbation families and bisection as the planned walks
-(:mod:`naogait.robustness`, :mod:`naogait.pushes`)."""
+"""The engine under the robustness trials: perturbed worlds with the same draws and
+perturbation families as the planned walks (:mod:`naogait.robustness`), and the robustness
+report of ``naogait robustness --engine`` (trials, then the push limits at the report's two
+phases, :mod:`naogait.engine.pushes`)."""
 
 from __future__ import annotations
 
@@ -12,18 +13,17 @@ import numpy as np
 
 from naogait.engine.motion import Command
 from naogait.engine.params import EngineParams
-from naogait.engine.run import EngineWalk, engine_model, engine_walk
-from naogait.pushes.benchmark import DIRECTIONS, bisect_limits
+from naogait.engine.run import EngineWalk, engine_walk
 from naogait.robustness.perturbations import Perturbations, draw
-from naogait.robustness.report import wilson
-from naogait.robustness.trials import terrain, trial_model, trial_pushes
+from naogait.robustness.report import RobustnessReport, check_trials, wilson
+from naogait.robustness.trials import TrialOutcome, terrain, trial_model, trial_pushes
 from naogait.sim.config import SimConfig
-from naogait.sim.controls import add_push
 from naogait.sim.model import sim_model
 
 #: Trials per batch of worlds.
 CHUNK = 16
-RECOVERY = 3.0
+#: How long each of ``robustness --engine``'s trials walks [s].
+TRIAL_TIME = 10.0
 
 
 @dataclass(frozen=True)
@@ -53,6 +53,7 @@ def engine_trials(
 ) -> EngineTrials:
     """The engine's walk in ``trials`` perturbed worlds (the robustness families and draws;
     the latency is the engine's own), :data:`CHUNK` worlds at a time."""
+    check_trials(trials, seed)
     p, cfg = p or Perturbations(), cfg or SimConfig()
     reach = max(abs(v) for _, *vel, _w in commands for v in vel[:2]) * duration + 0.5
     field = None
@@ -88,75 +89,43 @@ def engine_trials(
     return EngineTrials(trials, ok, wilson(ok, trials), tuple(walks))
 
 
-def engine_push_limits(
+def engine_robustness(
     commands: Sequence[Command],
-    duration: float,
+    trials: int = 200,
+    seed: int = 0,
+    p: Perturbations | None = None,
     params: EngineParams | None = None,
     cfg: SimConfig | None = None,
-    phases: Sequence[tuple[str, float]] = (
-        ("early_single", 0.2),
-        ("single_support", 0.5),
-        ("late_single", 0.8),
-        ("double_support", 0.0),
-    ),
     threads: int = 2,
+    pushes: bool = True,
     progress: Callable[[str], None] | None = None,
-) -> dict[str, dict[str, float]]:
-    """The largest survived 0.1-s push [N s] per direction and phase of the engine's walk,
-    ``limits[direction][phase]``: each push at that fraction of the nominal walk's middle step
-    (from one exchange of support to the next; 0 is the exchange), the walk's own heading."""
-    cfg = cfg or SimConfig()
-    sim = engine_model(cfg)
-    (nominal,) = engine_walk(commands, duration, params, cfg, sim=sim)
-    ex = _exchanges(commands, duration, params, cfg)
-    k = len(ex) // 2
-    t_a, t_b = ex[k], ex[k + 1]
-    times = {name: t_a + f * (t_b - t_a) for name, f in phases}
-    n_settle = round(cfg.settle / cfg.timestep)
-    n = n_settle + round(duration / cfg.timestep) + 1
-    heading = nominal.final_pose[2]  # a straight walk keeps its heading
+    name: str = "engine",
+    duration: float = TRIAL_TIME,
+) -> RobustnessReport:
+    """The robustness report (:class:`~naogait.robustness.report.RobustnessReport`) of the
+    engine following ``commands`` for ``duration`` [s] per trial (module docstring)."""
+    from naogait.engine.pushes import engine_pushes
+    from naogait.robustness.pushes import PHASES, PushLimits
 
-    def survive(batch: list[tuple[tuple[str, str], float]]) -> list[bool]:
-        extra = np.zeros((len(batch), n, sim.mj.nu))
-        ends = []
-        for b, ((ph, d), J) in enumerate(batch):
-            a = heading + DIRECTIONS[d]
-            kk = n_settle + round((times[ph] - 0.05) / cfg.timestep)
-            add_push(extra[b], sim, kk, (J * math.cos(a), J * math.sin(a)), 0.1, cfg.timestep)
-            ends.append(times[ph] + 0.05 + RECOVERY)
-        span = min(duration, max(ends))
-        walks = engine_walk(
-            commands,
-            span,
-            params,
-            cfg,
-            worlds=len(batch),
-            extra=extra[:, : n_settle + round(span / cfg.timestep) + 1],
-            threads=threads,
-            sim=sim,
+    p = p or Perturbations()
+    log = progress or (lambda _msg: None)
+    r = engine_trials(
+        commands, duration, trials, seed, p, params, cfg, threads,
+        lambda n, total: log(f"trials: {n}/{total}"),
+    )  # fmt: skip
+    outcomes = tuple(
+        TrialOutcome(k, not w.fell, w.t_fall, w.cause, w.final_pose, None)
+        for k, w in enumerate(r.walks)
+    )
+    limits = None
+    if pushes:
+        b = engine_pushes(commands, params, cfg, PHASES, threads=threads, progress=progress)
+        limits = PushLimits(
+            {ph: {d: b.limits[d][ph] for d in b.limits} for ph in PHASES},
+            dict(b.push_times),
+            {ph: {d: v["N"] for d, v in b.bounds_by_phase[ph].items()} for ph in PHASES},
         )
-        return [not w.fell for w in walks]
-
-    cases = [(ph, d) for ph, _ in phases for d in DIRECTIONS]
-    lo = bisect_limits(cases, survive, progress)
-    return {d: {ph: round(lo[(ph, d)], 3) for ph, _ in phases} for d in DIRECTIONS}
+    return RobustnessReport(name, trials, seed, p, outcomes, limits)
 
 
-def _exchanges(
-    commands: Sequence[Command], duration: float, params: EngineParams | None, cfg: SimConfig
-) -> list[float]:
-    """The support exchanges [s, from the end of the settling] of the nominal walk."""
-    import mujoco
-
-    from naogait.engine.motion import EngineMotion
-    from naogait.sim.simulator import Simulator
-
-    sim = engine_model(cfg)
-    m = EngineMotion(commands, duration, params)
-    data = mujoco.MjData(sim.mj)
-    sim.set_posture(data, m.q0)
-    Simulator(sim, cfg).run(m, sim.state(data), 1, duration)
-    return list(m.engines[0].exchanges)
-
-
-__all__ = ["EngineTrials", "engine_push_limits", "engine_trials"]
+__all__ = ["TRIAL_TIME", "EngineTrials", "engine_robustness", "engine_trials"]

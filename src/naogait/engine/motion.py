@@ -62,7 +62,9 @@ def _pose(x: np.ndarray, y: np.ndarray, z: np.ndarray, yaw: np.ndarray) -> np.nd
 
 class EngineMotion(Motion):
     """The engine (module docstring) in ``worlds`` worlds, following ``commands`` (time-sorted
-    (t, vx, vy, turn); the same for every world) for ``duration`` [s]."""
+    (t, vx, vy, turn); the same for every world) for ``duration`` [s]; with ``goal`` (x, y
+    [m], yaw [rad] in the start's frame), walking to that pose from ``goal_time`` [s] on
+    (:meth:`~naogait.engine.core.WalkEngine.walk_to`)."""
 
     def __init__(
         self,
@@ -71,8 +73,11 @@ class EngineMotion(Motion):
         params: EngineParams | None = None,
         limits: StepLimits = DEFAULT_LIMITS,
         sole_name: str = DEFAULT_SOLE,
+        goal: tuple[float, float, float] | None = None,
+        goal_time: float = 0.5,
     ) -> None:
         self.params = params or EngineParams()
+        self.goal, self.goal_time = goal, float(goal_time)
         self.commands = sorted((float(t), float(a), float(b), float(w)) for t, a, b, w in commands)
         self._duration = float(duration)
         self.limits = {
@@ -101,10 +106,14 @@ class EngineMotion(Motion):
     def reset(self, worlds: int, dt: float, per_tick: int) -> None:
         self.engines = [self._engine() for _ in range(worlds)]
         self.k_cmd = 0
+        self.goal_sent = False
         self.delay: list[np.ndarray] = []
         self.prev_com = np.full((worlds, 2), np.nan)
         self.prev_stance = ["" for _ in range(worlds)]
         self.vel = np.zeros((worlds, 2))
+        self.gyro = np.zeros((worlds, 2))
+        #: Per world, the ticks whose poses the IK could not reach (the last targets kept).
+        self.unreachable = np.zeros(worlds, dtype=int)
         self.log_support: list[list[str]] = []
         self.log_mode: list[list[str]] = []
 
@@ -112,6 +121,10 @@ class EngineMotion(Motion):
         return Targets(self.q0[None, None, :])
 
     def _command(self, t: float) -> None:
+        if self.goal is not None and not self.goal_sent and t >= self.goal_time - 1e-9:
+            for e in self.engines:
+                e.walk_to(*self.goal)
+            self.goal_sent = True
         while self.k_cmd < len(self.commands) and self.commands[self.k_cmd][0] <= t + 1e-9:
             _, vx, vy, w = self.commands[self.k_cmd]
             for e in self.engines:
@@ -121,7 +134,8 @@ class EngineMotion(Motion):
 
     def estimate(self, sensors: Sensors) -> np.ndarray:
         """Per world: the CoM (x, y) [m] and its velocity [m/s] in the odometry frame, the
-        feet's loads [N] and the torso's tilt [rad] (W, 7) (module docstring)."""
+        feet's loads [N], the torso's tilt [rad] and the gyro's x, y [rad/s] (W, 9) (module
+        docstring)."""
         w = sensors.worlds
         stance = [e.stance for e in self.engines]
         pose = np.array([e.feet[s] for e, s in zip(self.engines, stance, strict=True)])
@@ -149,7 +163,7 @@ class EngineMotion(Motion):
         self.prev_com, self.prev_stance = com, stance
         loads = np.c_[sensors.fsr[:, :4].sum(axis=1), sensors.fsr[:, 4:].sum(axis=1)]
         tilt = np.arccos(np.clip(cr * cp, -1.0, 1.0))
-        return np.c_[com, self.vel, loads, tilt]
+        return np.c_[com, self.vel, loads, tilt, sensors.gyro[:, :2]]
 
     def tick(self, sensors: Sensors, t: np.ndarray) -> Targets:
         now = float(np.min(t))
@@ -163,9 +177,32 @@ class EngineMotion(Motion):
         self.log_support.append([str(o["support"]) for o in outs])
         self.log_mode.append([str(o["mode"]) for o in outs])
         q = self._ik(outs)
+        if meas is not None:
+            self._damp(q, outs, meas[:, 7:9])
         fallen = np.array([o["mode"] == "fallen" for o in outs])
         q[fallen] = self.crouch
         return Targets(q[:, None, :])
+
+    def _damp(self, q: np.ndarray, outs: list[dict[str, object]], gyro: np.ndarray) -> None:
+        """Gyro damping on the support legs (as rUNSWift's and naogait's balance controller):
+        the filtered torso rate turns the support ankle (pitch, roll) and hip (roll) against
+        the body's rotation; half on each leg in double support [rad, in place]."""
+        p = self.params
+        a = 0.5  # the gyro's low-pass per tick (a 10-ms time constant)
+        self.gyro = self.gyro + a * (gyro - self.gyro)
+        gx, gy = self.gyro[:, 0], self.gyro[:, 1]
+        for side in ("left", "right"):
+            w = np.array(
+                [
+                    1.0 if o["support"] == side else 0.5 if o["support"] == "double" else 0.0
+                    for o in outs
+                ]
+            )
+            names = c.LEG_JOINTS[side]
+            q[:, c.JOINT_INDEX[names[4]]] += w * p.gyro_pitch * gy
+            q[:, c.JOINT_INDEX[names[5]]] += w * p.gyro_roll * gx
+            q[:, c.JOINT_INDEX[names[1]]] += w * p.gyro_hip_roll * gx
+        np.clip(q, c.LOWER, c.UPPER, out=q)
 
     def _ik(self, outs: list[dict[str, object]]) -> np.ndarray:
         """Joint targets (W, 24) of the engines' poses: the coupled IK, clipped to the ranges."""
@@ -177,20 +214,25 @@ class EngineMotion(Motion):
         T_r = _pose(rf[:, 0], rf[:, 1], rf[:, 2] + up[2], rf[:, 3])
         support_left = np.array([o["support"] != "right" for o in outs])
         free_z = np.where(support_left, rf[:, 2], lf[:, 2])
-        try:
+        grounded = np.exp(-np.maximum(free_z, 0.0) / GROUNDED_HEIGHT)
+        last = self._last if self._last is not None and len(self._last) == len(outs) else None
+
+        def solve(k: np.ndarray) -> np.ndarray:
             ik = solve_coupled(
-                T_t,
-                T_l,
-                T_r,
-                support_left,
-                WEIGHTS_5_5,
-                grounded=np.exp(-np.maximum(free_z, 0.0) / GROUNDED_HEIGHT),
-            )
-            q = legs_to_q(ik.q_left, ik.q_right, self.base)
-        except NaogaitError:  # an unreachable pose: the last targets are kept
-            last = self._last
-            keep = last is not None and len(last) == len(outs)
-            q = last if keep and last is not None else np.tile(self.base, (len(outs), 1))
+                T_t[k], T_l[k], T_r[k], support_left[k], WEIGHTS_5_5, grounded=grounded[k],
+                neighbours=False,
+            )  # fmt: skip
+            return legs_to_q(ik.q_left, ik.q_right, self.base)
+
+        try:
+            q = solve(np.arange(len(outs)))
+        except NaogaitError:  # a world's pose is unreachable: it keeps its last targets
+            q = np.tile(self.base, (len(outs), 1)) if last is None else last.copy()
+            for i in range(len(outs)):
+                try:
+                    q[i] = solve(np.array([i]))[0]
+                except NaogaitError:
+                    self.unreachable[i] += outs[i]["mode"] != "fallen"
         q = np.clip(q, c.LOWER, c.UPPER)
         self._last = q
         return q

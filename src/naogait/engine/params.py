@@ -33,6 +33,9 @@ RANGES: Final = {
     "max_late": (0.0, 0.2, "s, how long a swing foot may be late before the exchange is forced"),
     "min_step_time": (0.1, 0.5, "s, the shortest a catching step may be"),
     "fall_tilt": (0.2, 1.2, "rad, a torso tilted this much has fallen: the engine crouches"),
+    "gyro_pitch": (0.0, 0.2, "s, support ankle pitch [rad] per torso pitch rate [rad/s]"),
+    "gyro_roll": (0.0, 0.2, "s, support ankle roll [rad] per torso roll rate [rad/s]"),
+    "gyro_hip_roll": (0.0, 0.2, "s, support hip roll [rad] per torso roll rate [rad/s]"),
 }
 
 
@@ -50,12 +53,15 @@ class EngineParams:
     max_vx_back: float = 0.1
     max_vy: float = 0.15
     max_turn: float = 1.0
-    feedback: float = 0.1
+    feedback: float = 0.2
     latency: float = 0.02
     contact_load: float = 3.0
     max_late: float = 0.08
     min_step_time: float = 0.16
     fall_tilt: float = 0.6
+    gyro_pitch: float = 0.02
+    gyro_roll: float = 0.02
+    gyro_hip_roll: float = 0.02
 
     def __post_init__(self) -> None:
         for f in fields(self):

@@ -15,6 +15,7 @@ from naogait.engine.motion import Command, EngineMotion
 from naogait.engine.params import EngineParams
 from naogait.errors import ParameterError
 from naogait.files import read_toml, strict_keys
+from naogait.robustness.trials import fall_cause
 from naogait.sim.config import SimConfig
 from naogait.sim.falls import fallen
 from naogait.sim.model import SimModel, sim_model
@@ -30,7 +31,9 @@ class EngineWalk:
     """One world's walk: ``fell`` and when (``t_fall`` [s] after the settling, -1 if not),
     the torso's ``final_pose`` (x, y [m], yaw [rad]) relative to its start, the mean
     ``velocity`` (vx, vy [m/s], turn [rad/s]) of its last ``window`` seconds in its own heading
-    frame, the ``footsteps`` it took (side, x, y, yaw), the engine's ``warnings`` and modes."""
+    frame, the ``footsteps`` it took (side, x, y, yaw), the engine's ``warnings`` and modes,
+    the ticks whose poses the IK could not reach (``unreachable``: the last targets kept), and
+    how it fell (``cause``, as the robustness trials say it; "" if it did not)."""
 
     fell: bool
     t_fall: float
@@ -39,6 +42,8 @@ class EngineWalk:
     footsteps: tuple[tuple[str, float, float, float], ...]
     warnings: tuple[str, ...]
     modes: tuple[str, ...]
+    unreachable: int = 0
+    cause: str = ""
 
     def summary(self) -> dict[str, object]:
         x, y, th = self.final_pose
@@ -46,10 +51,12 @@ class EngineWalk:
         return {
             "fell": self.fell,
             "t_fall_s": self.t_fall if self.fell else None,
+            "cause": self.cause or None,
             "final_pose": {"x_m": x, "y_m": y, "yaw_deg": math.degrees(th)},
             "velocity_last_s": {"vx_m_s": vx, "vy_m_s": vy, "turn_deg_s": math.degrees(w)},
             "steps": len(self.footsteps),
             "modes": list(self.modes),
+            "unreachable_ticks": self.unreachable,
             "warnings": list(self.warnings),
         }
 
@@ -78,14 +85,19 @@ def engine_walk(
     threads: int = 1,
     window: float = 2.0,
     sim: SimModel | None = None,
+    goal: tuple[float, float, float] | None = None,
 ) -> list[EngineWalk]:
     """Walk with the engine for ``duration`` [s] following ``commands`` ((t, vx, vy, turn)),
     in ``worlds`` worlds (on ``models`` if given), with per-world extra controls (pushes) and
-    calibration offsets; one :class:`EngineWalk` per world."""
+    calibration offsets; with ``goal`` (x, y [m], yaw [rad]) walking to that pose from the
+    last command's time on; one :class:`EngineWalk` per world."""
     duration = check_duration(duration)
     cfg = cfg or SimConfig()
     sim = sim or engine_model(cfg)
-    motion = EngineMotion(commands, duration, params, sole_name=cfg.sole)
+    t_goal = max(c[0] for c in commands) if commands else 0.0
+    motion = EngineMotion(
+        commands, duration, params, sole_name=cfg.sole, goal=goal, goal_time=t_goal
+    )
     data = mujoco.MjData(sim.mj)
     sim.set_posture(data, motion.q0)
     state0 = sim.state(data)
@@ -132,6 +144,8 @@ def _walk(
         tuple(e.steps),
         tuple(dict.fromkeys(motion.warnings)),
         modes,
+        int(motion.unreachable[i]),
+        fall_cause(quat_to_matrix(quat[k]), cfg) if fell else "",
     )
 
 

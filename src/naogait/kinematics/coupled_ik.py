@@ -93,6 +93,7 @@ def solve_coupled(
     max_iter: int = 40,
     grounded: np.ndarray | None = None,
     normal: np.ndarray | None = None,
+    neighbours: bool = True,
 ) -> CoupledIK:
     """Solve the coupled legs for N samples.
 
@@ -110,6 +111,8 @@ def solve_coupled(
             orientation and the torso turns instead (docs/inverse-kinematics.md, "Turning").
             None: the thesis's (5.5), the torso exactly as planned.
         normal: unit floor normal in the world (3,); default +z.
+        neighbours: warm-start a sample that did not converge from the nearest one that did
+            (the samples of one trajectory); False for samples that are independent worlds.
     """
     n = len(T_world_torso)
     sl = np.asarray(support_left, dtype=bool)
@@ -129,8 +132,19 @@ def solve_coupled(
         np.full(n, 1.0 / W_TORSO_YAW if relax else 0.0),
     ]
 
+    memo: dict[bytes, tuple[np.ndarray, np.ndarray]] = {}
+
     def legs(x: np.ndarray, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(support leg, free leg) angles (k, 6) for x = (delta (3), torso yaw) (k, 4)."""
+        """(support leg, free leg) angles (k, 6) for x = (delta (3), torso yaw) (k, 4); the
+        last evaluation is kept (the first iterate and the final legs repeat it)."""
+        key = x.tobytes() + idx.tobytes()
+        if key in memo:
+            return memo[key]
+        memo.clear()
+        memo[key] = _legs(x, idx)
+        return memo[key]
+
+    def _legs(x: np.ndarray, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         T_t = _yawed(T_world_torso[idx], K, x[:, 3]) if relax else T_world_torso[idx]
         T_inv = np.linalg.inv(T_t)
         q_s, q_f = np.empty((len(idx), 6)), np.empty((len(idx), 6))
@@ -170,7 +184,7 @@ def solve_coupled(
     hyp_mismatch = mismatch(np.zeros((n, 4)), all_idx)
     x, converged = iterate(np.zeros((n, 4)), all_idx)
     bad = np.flatnonzero(~converged)
-    if len(bad) and converged.any():  # warm start from the nearest converged neighbour
+    if neighbours and len(bad) and converged.any():  # warm start from the nearest converged
         good = np.flatnonzero(converged)
         nearest = good[np.clip(np.searchsorted(good, bad), 0, len(good) - 1)]
         x2, ok2 = iterate(x[nearest], bad)

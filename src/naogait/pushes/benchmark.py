@@ -116,6 +116,20 @@ def check_duration(duration: float) -> float:
     return float(duration)
 
 
+def check_benchmark(
+    cfg: SimConfig | None,
+    duration: float,
+    phases: Sequence[str],
+    directions: Mapping[str, float] | None,
+) -> tuple[SimConfig, float, dict[str, float]]:
+    """The settings of a push benchmark, checked: the simulation (default), the push's
+    duration [s], the directions (default all 8); unknown phases are errors."""
+    for ph in phases:
+        if ph not in PHASES:
+            raise ParameterError("--phases", ph, f"unknown phase; valid: {', '.join(PHASES)}")
+    return cfg or SimConfig(), check_duration(duration), dict(directions or DIRECTIONS)
+
+
 def benchmark(
     g: Prepared,
     cfg: SimConfig | None = None,
@@ -129,12 +143,7 @@ def benchmark(
     """Measure the push limits of a prepared walk and, with ``details``, the velocity changes
     of the limit pushes and the capturability bounds of the same instants (module docstring;
     without, those are empty)."""
-    cfg = cfg or SimConfig()
-    duration = check_duration(duration)
-    dirs = dict(directions or DIRECTIONS)
-    for ph in phases:
-        if ph not in PHASES:
-            raise ParameterError("--phases", ph, f"unknown phase; valid: {', '.join(PHASES)}")
+    cfg, duration, dirs = check_benchmark(cfg, duration, phases, directions)
     measure = _Measure(g, cfg, tuple(phases), dirs, duration, threads)
     lo = bisect_limits([(ph, d) for ph in phases for d in dirs], measure.survive, progress)
     limits = {d: {ph: round(lo[(ph, d)], 3) for ph in phases} for d in dirs}

@@ -27,7 +27,7 @@ from naogait.pipeline import Prepared
 from naogait.pushes.capturability import Pendulum, capture_distances, ray_reach, step_reach
 
 
-def _hull(points: np.ndarray) -> np.ndarray:
+def hull(points: np.ndarray) -> np.ndarray:
     """Counter-clockwise convex hull (K, 2) of points (P, 2) (monotone chain)."""
     pts = sorted(map(tuple, np.asarray(points, dtype=float)))
 
@@ -54,6 +54,61 @@ def _centroid(poly: np.ndarray) -> np.ndarray:
     cross = x * ys - xs * y
     a = cross.sum() / 2.0
     return np.array([((x + xs) * cross).sum(), ((y + ys) * cross).sum()]) / (6.0 * a)
+
+
+def impulse_bounds(
+    regions: Mapping[str, np.ndarray],
+    xi: np.ndarray,
+    heading: float,
+    pend: Pendulum,
+    directions: Mapping[str, float],
+) -> dict[str, dict[str, float]]:
+    """Per direction (name -> angle [rad] in the heading frame, ``heading`` [rad] in the floor
+    frame): how far along it the capture point ``xi`` (2,) [m] may be moved before it leaves
+    each capturable region (N -> polygon), times m ω [N s]."""
+    w = pend.omega
+    return {
+        name: {n: pend.mass * w * ray_reach(poly, xi, heading + th) for n, poly in regions.items()}
+        for name, th in directions.items()
+    }
+
+
+def capturable_regions(
+    support: np.ndarray,
+    foot: np.ndarray,
+    swing: str,
+    heading: float,
+    pend: Pendulum,
+    first_time: float,
+    limits: StepLimits = DEFAULT_LIMITS,
+    samples: int = 72,
+) -> dict[str, np.ndarray]:
+    """The N-step capturable regions (N = 0, 1, 2, any) of the capture point, convex polygons
+    (K, 2) [m]: the ``support`` polygon, then, around the ``foot`` that stays (its outline
+    (K, 2)), the radii d_N of every direction (Koolen et al.'s recursion on the sole's reach
+    from the foot's centroid and the steps' reach from it, the first step by the ``swing``
+    foot after ``first_time`` [s], only to its own side sideways)."""
+    ref = _centroid(foot)
+    out_side = limits.separation  # the swing foot lands at most this far out, sideways
+    first = (
+        limits.forward,
+        limits.backward,
+        out_side if swing == "left" else 0.0,
+        out_side if swing == "right" else 0.0,
+    )
+    later = (limits.forward, limits.backward, out_side, out_side)
+    pts: dict[str, list[np.ndarray]] = {"1": [], "2": [], "N": []}
+    for phi in np.linspace(-math.pi, math.pi, samples, endpoint=False):
+        u = np.array([math.cos(heading + phi), math.sin(heading + phi)])
+        r = ray_reach(foot, ref, heading + phi)
+        steps = (step_reach(phi, *first), step_reach(phi, *later), step_reach(phi, *later))
+        d = capture_distances(r, steps, pend.omega, pend.step_time, first_time)
+        for n in pts:
+            pts[n].append(ref + d[n] * u)
+    out = {"0": support}
+    for n, p in pts.items():
+        out[n] = hull(np.vstack([support, *p]))
+    return out
 
 
 class WalkBounds:
@@ -95,7 +150,7 @@ class WalkBounds:
         # one (the swing foot lifts in the very sample)
         exchange = len(s.t_start) and abs(t - float(s.t_start[k])) <= 0.5 * self._dt
         if phase == "double" or exchange:
-            return _hull(np.vstack([self.corners["left"][i], self.corners["right"][i]])), swing
+            return hull(np.vstack([self.corners["left"][i], self.corners["right"][i]])), swing
         support = phase
         return self.corners[support][i], "right" if support == "left" else "left"
 
@@ -105,58 +160,30 @@ class WalkBounds:
 
     def bounds(self, t: float, directions: Mapping[str, float]) -> dict[str, dict[str, float]]:
         """Per direction (name -> angle [rad] in the heading frame): the impulse bounds [N s]
-        for 0, 1, 2 and any number of steps at time ``t`` [s]: how far along the direction
-        the nominal capture point may be moved before it leaves each capturable region,
-        times m ω."""
+        for 0, 1, 2 and any number of steps at time ``t`` [s] (:func:`impulse_bounds`)."""
         i = self._index(t)
         pend = self.pendulum(t)
-        w = pend.omega
-        xi = self.com[i, :2] + self.com_vel[i, :2] / w
-        regions = self.regions(t)
+        xi = self.com[i, :2] + self.com_vel[i, :2] / pend.omega
         heading = float(self.traj.pelvis.yaw[i])
-        return {
-            name: {
-                n: pend.mass * w * ray_reach(poly, xi, heading + theta)
-                for n, poly in regions.items()
-            }
-            for name, theta in directions.items()
-        }
+        return impulse_bounds(self.regions(t), xi, heading, pend, directions)
 
     def regions(self, t: float, samples: int = 72) -> dict[str, np.ndarray]:
-        """The N-step capturable regions of the capture point at ``t`` (N = 0, 1, 2, any),
-        convex polygons (K, 2) [m] in floor coordinates: the support polygon, then, around the
-        foot that stays (the stance foot; in double support the one the next swing leaves),
-        the radii d_N of every direction (Koolen et al.'s recursion on the sole's reach from
-        the foot's centroid and the steps' reach from it)."""
+        """The N-step capturable regions of the capture point at ``t`` (N = 0, 1, 2, any)
+        (:func:`capturable_regions`; in double support the stance foot is the one the next
+        swing leaves)."""
         i = self._index(t)
-        pend = self.pendulum(t)
         poly, swing = self.support(t)
         stance = "right" if swing == "left" else "left"
-        foot = self.corners[stance][i]
-        ref = _centroid(foot)
-        heading = float(self.traj.pelvis.yaw[i])
-        lim = self.limits
-        out_side = lim.separation  # the swing foot lands at most this far out, sideways
-        first = (
-            lim.forward,
-            lim.backward,
-            out_side if swing == "left" else 0.0,
-            out_side if swing == "right" else 0.0,
+        return capturable_regions(
+            poly,
+            self.corners[stance][i],
+            swing,
+            float(self.traj.pelvis.yaw[i]),
+            self.pendulum(t),
+            self.first_step_time(t),
+            self.limits,
+            samples,
         )
-        later = (lim.forward, lim.backward, out_side, out_side)
-        first_time = self.first_step_time(t)
-        pts: dict[str, list[np.ndarray]] = {"1": [], "2": [], "N": []}
-        for phi in np.linspace(-math.pi, math.pi, samples, endpoint=False):
-            u = np.array([math.cos(heading + phi), math.sin(heading + phi)])
-            r = ray_reach(foot, ref, heading + phi)
-            steps = (step_reach(phi, *first), step_reach(phi, *later), step_reach(phi, *later))
-            d = capture_distances(r, steps, pend.omega, pend.step_time, first_time)
-            for n in pts:
-                pts[n].append(ref + d[n] * u)
-        out = {"0": poly}
-        for n, p in pts.items():
-            out[n] = _hull(np.vstack([poly, *p]))
-        return out
 
     def first_step_time(self, t: float) -> float:
         """How long until a first capture step can land [s]: what is left of the swing in
@@ -170,4 +197,4 @@ class WalkBounds:
         return float(max(s.t_end[k] - t, 0.0))
 
 
-__all__ = ["WalkBounds"]
+__all__ = ["WalkBounds", "capturable_regions", "hull", "impulse_bounds"]

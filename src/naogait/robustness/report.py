@@ -92,6 +92,16 @@ class RobustnessReport:
         return info
 
 
+def check_trials(trials: int, seed: int) -> None:
+    """A number of trials in 1..MAX_TRIALS and a seed in 0..2^32-1, or a ParameterError."""
+    if isinstance(trials, bool) or not isinstance(trials, int) or trials < 1:
+        raise ParameterError("--trials", trials, "must be an integer >= 1")
+    if trials > MAX_TRIALS:
+        raise ProblemSizeError("--trials", trials, MAX_TRIALS, f"at most {MAX_TRIALS} trials")
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**32:
+        raise ParameterError("--seed", seed, "must be an integer in 0..2^32-1")
+
+
 def robustness(
     g: Prepared,
     trials: int = 200,
@@ -108,12 +118,7 @@ def robustness(
     finishes, and the trials a previous run with the same settings finished are not run
     again."""
     expect(g, Prepared, "gait")
-    if isinstance(trials, bool) or not isinstance(trials, int) or trials < 1:
-        raise ParameterError("--trials", trials, "must be an integer >= 1")
-    if trials > MAX_TRIALS:
-        raise ProblemSizeError("--trials", trials, MAX_TRIALS, f"at most {MAX_TRIALS} trials")
-    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**32:
-        raise ParameterError("--seed", seed, "must be an integer in 0..2^32-1")
+    check_trials(trials, seed)
     p = p or Perturbations()
     cfg = cfg or SimConfig()
     log = progress or (lambda _msg: None)

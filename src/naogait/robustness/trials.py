@@ -194,18 +194,7 @@ def outcome(
     fell = bool(down.any())
     k_end = int(np.argmax(down)) if fell else len(t) - 1
     _, final = torso_path(pos, R, state0, Rf, k_end)
-    cause = ""
-    if fell:
-        z = R[k_end, :, 2]  # the torso's up axis, in the heading frame at the fall
-        heading = math.atan2(R[k_end, 1, 0], R[k_end, 0, 0])
-        fwd = z[0] * math.cos(heading) + z[1] * math.sin(heading)
-        left = -z[0] * math.sin(heading) + z[1] * math.cos(heading)
-        if math.hypot(fwd, left) < math.sin(cfg.fall_tilt) * 0.5:
-            cause = "collapsed"
-        elif abs(fwd) >= abs(left):
-            cause = "fell forward" if fwd > 0 else "fell backward"
-        else:
-            cause = "fell left" if left > 0 else "fell right"
+    cause = fall_cause(R[k_end], cfg) if fell else ""
     ct = contact(base, s, Rf)
     soles = {}
     for k, side in enumerate(("left", "right")):
@@ -220,6 +209,20 @@ def outcome(
     dw = rep.delta_w if rep.steps else None
     pose = (float(final[0]), float(final[1]), float(final[2]))
     return TrialOutcome(trial, not fell, float(t[k_end]) if fell else -1.0, cause, pose, dw)
+
+
+def fall_cause(R_world_torso: np.ndarray, cfg: SimConfig) -> str:
+    """How a robot whose torso is at ``R_world_torso`` (3, 3) when it fell went down: "fell
+    forward/backward/left/right" (the torso's up axis in its heading frame), "collapsed"."""
+    z = R_world_torso[:, 2]
+    heading = math.atan2(R_world_torso[1, 0], R_world_torso[0, 0])
+    fwd = z[0] * math.cos(heading) + z[1] * math.sin(heading)
+    left = -z[0] * math.sin(heading) + z[1] * math.cos(heading)
+    if math.hypot(fwd, left) < math.sin(cfg.fall_tilt) * 0.5:
+        return "collapsed"
+    if abs(fwd) >= abs(left):
+        return "fell forward" if fwd > 0 else "fell backward"
+    return "fell left" if left > 0 else "fell right"
 
 
 def run_trials(

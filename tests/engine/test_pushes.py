@@ -1,0 +1,79 @@
+"""The engine under pushes and trials: a pushed world's walk does not depend on the worlds
+beside it (the IK solves every world on its own), the verbs' engine options, and (slow) the
+benchmark and the report end to end. Tolerances: exact (worlds); bounds > 0."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from naogait.cli.main import main
+from naogait.engine.motion import straight
+from naogait.engine.run import engine_model, engine_walk
+from naogait.sim.config import SimConfig
+from naogait.sim.controls import add_push
+
+
+def test_a_pushed_world_does_not_depend_on_its_neighbours() -> None:
+    cfg = SimConfig()
+    sim = engine_model(cfg)
+    n_settle, span = round(cfg.settle / cfg.timestep), 3.0
+    n = n_settle + round(span / cfg.timestep) + 1
+
+    def push(impulse: float, angle: float) -> np.ndarray:
+        e = np.zeros((n, sim.mj.nu))
+        k = n_settle + round(1.8 / cfg.timestep)
+        xy = (impulse * math.cos(angle), impulse * math.sin(angle))
+        add_push(e, sim, k, xy, 0.1, cfg.timestep)
+        return e
+
+    a, b, c = push(3.0, math.pi / 2), push(6.0, 0.0), push(1.0, -math.pi / 2)
+    (alone,) = engine_walk(straight(0.1), span, cfg=cfg, extra=a[None], sim=sim)
+    beside = engine_walk(straight(0.1), span, cfg=cfg, worlds=3, extra=np.stack([b, a, c]), sim=sim)
+    assert beside[1].final_pose == alone.final_pose and beside[1].fell == alone.fell
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["robustness"], "give a GAIT"),
+        (["robustness", "aldebaran", "--engine"], "not both"),
+        (["pushes", "ds", "--velocity", "0.1,0,0"], "go with --engine"),
+        (["pushes", "--engine", "--velocity", "0,0,0"], "does not walk"),
+        (["robustness", "--engine", "--closed-loop"], "closes its own loop"),
+        (["robustness", "--engine", "--trials", "0"], "--trials"),
+    ],
+)
+def test_engine_options_fail_in_one_line(
+    argv: list[str], message: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and len(err.splitlines()) == 1
+
+
+@pytest.mark.slow
+def test_walk_to_a_pose(capsys: pytest.CaptureFixture[str]) -> None:
+    """walk --engine --to: it gets there (5 cm: the engine's odometry is its own footsteps, not
+    the floor) and stops."""
+    assert main(["walk", "--engine", "--to", "0.3,0,0", "--json"]) == 0
+    w = json.loads(capsys.readouterr().out)
+    assert not w["fell"] and "stop" in w["modes"] and w["goal"]["x_m"] == 0.3
+    assert abs(w["final_pose"]["x_m"] - 0.3) < 0.05 and abs(w["final_pose"]["y_m"]) < 0.05
+
+
+@pytest.mark.slow
+def test_push_benchmark_and_report_of_the_engine(
+    tmp_path: pytest.TempPathFactory, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = ["pushes", "--engine", "--phases", "single_support", "--directions", "left"]
+    assert main([*argv, "--json"]) == 0
+    b = json.loads(capsys.readouterr().out)
+    assert b["run"] == "engine" and b["limits_Ns"]["left"]["single_support"] > 0.5
+    assert b["bounds_Ns"]["left"]["single_support"]["N"] > 0.0
+    assert main(["robustness", "--engine", "--trials", "2", "--no-pushes", "--json"]) == 0
+    r = json.loads(capsys.readouterr().out)
+    assert r["run"] == "engine" and r["trials"] == 2 and 0.0 <= r["survival_rate"] <= 1.0
