@@ -60,6 +60,19 @@ def test_gyro_damping_turns_the_support_ankle_against_the_body() -> None:
     ).all()
 
 
+def test_readings_that_are_not_finite_give_finite_targets() -> None:
+    """A world whose sensors read NaN (a robot tumbling out of range) measured nothing; its
+    targets and the other world's stay finite and within the ranges."""
+    m = EngineMotion(straight(0.2), 1.0)
+    m.reset(2, 0.002, 5)
+    q = np.tile(m.q0, (2, 1))
+    gyro = np.array([[0.0, 0.0, 0.0], [np.nan, np.nan, 0.0]])
+    s = Sensors(q, gyro, np.zeros((2, 2)), np.zeros((2, 3)), np.full((2, 8), 5.0))
+    for k in range(80):
+        tg = m.tick(s, np.full(2, k * 0.01))
+        assert np.isfinite(tg.q).all() and (tg.q >= c.LOWER - 1e-12).all()
+
+
 def test_command_files(tmp_path: Path) -> None:
     f = tmp_path / "c.toml"
     f.write_text("[[command]]\nt = 1.0\nvx = 0.1\n[[command]]\nt = 0.0\nturn_deg = 10\n")

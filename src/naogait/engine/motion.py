@@ -171,14 +171,18 @@ class EngineMotion(Motion):
         self.delay.append(self.estimate(sensors))
         n_late = round(self.params.latency / 0.01)
         meas = self.delay.pop(0) if len(self.delay) > n_late else None
+        # a world whose readings are not finite (a robot tumbling out of the model's range)
+        # measured nothing this tick
+        ok = np.zeros(len(self.engines), bool) if meas is None else np.isfinite(meas).all(axis=1)
         outs = [
-            e.tick(None if meas is None else meas[i].tolist()) for i, e in enumerate(self.engines)
+            e.tick(meas[i].tolist() if meas is not None and ok[i] else None)
+            for i, e in enumerate(self.engines)
         ]
         self.log_support.append([str(o["support"]) for o in outs])
         self.log_mode.append([str(o["mode"]) for o in outs])
         q = self._ik(outs)
         if meas is not None:
-            self._damp(q, outs, meas[:, 7:9])
+            self._damp(q, outs, np.where(ok[:, None], meas[:, 7:9], 0.0))
         fallen = np.array([o["mode"] == "fallen" for o in outs])
         q[fallen] = self.crouch
         return Targets(q[:, None, :])
