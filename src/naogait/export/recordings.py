@@ -235,7 +235,7 @@ def read_recording(
             (f"{name}/ElectricCurrent", c.CURRENT_KEYS[name]), *CURRENT_RANGE, "a current in A"
         )
         if amps is not None:
-            current[name] = amps
+            current[name] = amps.copy()  # not a view: the table's block is freed after reading
     fsr = None
     if any(k in col for k in c.FSR_KEYS):
         missing = [k for k in c.FSR_KEYS if k not in col]

@@ -109,16 +109,16 @@ def poses_from_joints(
         other = T_w_anchor @ chain.T_sole_swing[a:b]
         mine = np.broadcast_to(T_w_anchor, other.shape)
         T_w_r[a:b], T_w_l[a:b] = (mine, other) if anchor == "right" else (other, mine)
-    Tl, Tr = _ankle(T_w_l), _ankle(T_w_r)
-    return ObservedPoses(
-        t,
-        T_w_pelvis[:, :3, 3],
-        bryant_angles(T_w_pelvis[:, :3, :3]),
-        Tl[:, :3, 3],
-        bryant_angles(Tl[:, :3, :3]),
-        Tr[:, :3, 3],
-        bryant_angles(Tr[:, :3, :3]),
-    )
+    del chains, right, left  # the legs' frames: a long recording's largest arrays
+    pelvis = (T_w_pelvis[:, :3, 3].copy(), bryant_angles(T_w_pelvis[:, :3, :3]))
+    del T_w_pelvis
+    feet = []
+    for T_w in (T_w_l, T_w_r):
+        T = _ankle(T_w)
+        feet.append((T[:, :3, 3].copy(), bryant_angles(T[:, :3, :3])))
+        del T
+    del T_w_l, T_w_r
+    return ObservedPoses(t, *pelvis, *feet[0], *feet[1])
 
 
 def find_swings(obs: ObservedPoses, threshold: float) -> list[tuple[str, float, float]]:
