@@ -3,6 +3,8 @@ with the capturability bounds of the same instant (0 steps, 1 step, any number o
 
 from __future__ import annotations
 
+import textwrap
+
 import numpy as np
 from matplotlib.figure import Figure
 
@@ -36,9 +38,9 @@ def push_figure(b: PushBenchmark) -> Figure:
         ax.set_title(ph.replace("_", " "), fontsize=9)
         if k == len(phases) - 1:
             ax.legend(fontsize=6, loc="lower left", bbox_to_anchor=(1.0, 0.0))
-    fig.suptitle(
-        f"{b.gait} ({b.run}): largest survived push [N s], {b.duration:g}-s pushes", fontsize=10
-    )
+    title = f"{b.gait} ({b.run}): largest survived push [N s], {b.duration:g}-s pushes"
+    width = 30 + 25 * (len(phases) - 1)  # characters that fit above the plots
+    fig.suptitle(textwrap.fill(title, width), fontsize=10)
     return fig
 
 
