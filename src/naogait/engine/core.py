@@ -134,9 +134,12 @@ class WalkEngine:
         # type: (float, float, float) -> None
         """Walk to the pose (x, y [m], yaw [rad]) of the feet's middle in the odometry frame,
         like NAOqi's moveTo: every tick the command is the pose's error in the body frame
-        times :data:`GOAL_GAIN` (clipped to the speeds), until it is within
+        times :data:`GOAL_GAIN` (at most :data:`GOAL_SPEED` of each speed), until it is within
         :data:`GOAL_TOLERANCE`, where the engine stops."""
         self.goal = [float(x), float(y), float(yaw)]
+        self.p_goal = dict(self.p)  # walking to a pose: at most GOAL_SPEED of each speed
+        for k in ("max_vx", "max_vx_back", "max_vy", "max_turn"):
+            self.p_goal[k] = GOAL_SPEED * self.p[k]
 
     def _goal_command(self):
         # type: () -> None
@@ -147,11 +150,8 @@ class WalkEngine:
         if math.hypot(ex, ey) < GOAL_TOLERANCE[0] and abs(eyaw) < GOAL_TOLERANCE[1]:
             self.goal = None
             ex = ey = eyaw = 0.0
-        slow = dict(self.p)  # walking to a pose: at most GOAL_SPEED of each speed
-        for k in ("max_vx", "max_vx_back", "max_vy", "max_turn"):
-            slow[k] = GOAL_SPEED * self.p[k]
         want = [GOAL_GAIN * ex, GOAL_GAIN * ey, GOAL_GAIN * eyaw]
-        self.cmd, _ = clip_command(want, slow, self.lim)
+        self.cmd, _ = clip_command(want, self.p_goal, self.lim)
 
     # --- geometry ----------------------------------------------------------------------------
     def _point(self, side, pose):

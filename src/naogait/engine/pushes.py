@@ -41,6 +41,7 @@ from naogait.pushes.capturability import Pendulum
 from naogait.pushes.result import PushBenchmark
 from naogait.sim.config import SimConfig
 from naogait.sim.controls import add_push
+from naogait.sim.model import SimModel
 from naogait.sim.simulator import Simulator
 
 #: How long the engine walks for its push benchmark [s] (its middle step near 4 s).
@@ -70,8 +71,9 @@ class _Recorded(EngineMotion):
         return out
 
 
-def _nominal(commands: Sequence[Command], params: EngineParams | None, cfg: SimConfig) -> _Recorded:
-    sim = engine_model(cfg)
+def _nominal(
+    commands: Sequence[Command], params: EngineParams | None, cfg: SimConfig, sim: SimModel
+) -> _Recorded:
     m = _Recorded(commands, WALK_TIME, params, sole_name=cfg.sole)
     data = mujoco.MjData(sim.mj)
     sim.set_posture(data, m.q0)
@@ -118,7 +120,7 @@ def engine_pushes(
     ``duration`` [s] on the torso, centred on each phase's instant, in the walk's heading frame."""
     cfg, duration, dirs = check_benchmark(cfg, duration, phases, directions)
     sim = engine_model(cfg)
-    nominal = _nominal(commands, params, cfg)
+    nominal = _nominal(commands, params, cfg, sim)
     ex = nominal.engines[0].exchanges
     if len(ex) < 3:
         raise ParameterError("--velocity", commands[-1][1:], "the engine takes no steps")
