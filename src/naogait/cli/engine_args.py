@@ -41,6 +41,7 @@ def engine_setup(
 ) -> tuple[list[Command], EngineParams, str] | None:
     """With --engine: the commands (stand 0.5 s, then the velocity), the parameters and a name
     for the reports; None for a GAIT. One line for every misuse."""
+    from naogait.engine.motion import straight
     from naogait.engine.params import EngineParams, load_engine_params
 
     if not args.engine:
@@ -57,5 +58,4 @@ def engine_setup(
     if abs(vx) + abs(vy) + abs(om) == 0.0:
         raise UsageError(f"{verb}: --velocity 0,0,0 does not walk")
     params = load_engine_params(args.engine_config) if args.engine_config else EngineParams()
-    commands = [(0.0, 0.0, 0.0, 0.0), (0.5, vx, vy, math.radians(om))]
-    return commands, params, f"engine {vx:g},{vy:g},{om:g}"
+    return straight(vx, vy, math.radians(om)), params, f"engine {vx:g},{vy:g},{om:g}"

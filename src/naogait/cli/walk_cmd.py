@@ -194,6 +194,7 @@ def _run_engine(args: argparse.Namespace) -> int:
     """``walk --engine --velocity VX,VY,W --duration S`` or ``--commands FILE``."""
     import sys
 
+    from naogait.engine.motion import straight
     from naogait.engine.params import EngineParams, load_engine_params
     from naogait.engine.run import MAX_DURATION, engine_walk, load_commands
 
@@ -208,7 +209,7 @@ def _run_engine(args: argparse.Namespace) -> int:
     if args.to:
         x, y, yaw = parse_triple(args.to, "--to")
         goal = (x, y, math.radians(yaw))
-        commands = [(0.0, 0.0, 0.0, 0.0), (0.5, 0.0, 0.0, 0.0)]
+        commands = straight(0.0)  # stand, then the pose controller from 0.5 s
         # a quarter of the engine's speeds on average (the pose controller slows down near
         # the pose), and 12 s to settle
         need = math.hypot(x, y) / (0.25 * max(params.max_vx, 1e-3))
@@ -221,7 +222,7 @@ def _run_engine(args: argparse.Namespace) -> int:
         if args.duration is None:
             raise UsageError("walk: --velocity needs --duration S")
         vx, vy, om = parse_triple(args.velocity, "--velocity")
-        commands = [(0.0, 0.0, 0.0, 0.0), (0.5, vx, vy, math.radians(om))]
+        commands = straight(vx, vy, math.radians(om))
         duration = args.duration + 0.5
     cfg = sim_config(args)
     out = output_dir(args.out, args.force, "--out") if args.out else None
