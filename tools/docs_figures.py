@@ -275,7 +275,12 @@ def _format(printed: str, value: float) -> str:
 
 
 def main(argv: list[str]) -> int:
-    mode = next((a for a in argv if a in ("--check", "--write", "--list", "--show")), "--check")
+    modes = ("--check", "--write", "--list", "--show")
+    options = [a for a in argv if a.startswith("-")]
+    if any(a not in modes for a in options) or len(options) > 1:
+        print(__doc__.split("Usage: ")[1].split("\n\n")[0])  # the usage, for --help too
+        return 0 if options in (["-h"], ["--help"]) else 2
+    mode = options[0] if options else "--check"
     names = [a for a in argv if not a.startswith("--")] or list(GROUPS)
     unknown = [n for n in names if n not in GROUPS]
     if unknown:
