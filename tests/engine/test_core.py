@@ -14,7 +14,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from naogait.engine import core, pattern, steps
+from naogait.engine import core, legs, pattern, robot, steps
 from naogait.engine.params import EngineParams, engine_params_from_dict
 from naogait.errors import ParameterError
 
@@ -28,11 +28,11 @@ def _engine(**kw: float) -> core.WalkEngine:
     return core.WalkEngine(p, LIMITS, CENTROID, COM)
 
 
-@pytest.mark.parametrize("module", [core, steps, pattern])
+@pytest.mark.parametrize("module", [core, steps, pattern, legs, robot])
 def test_the_source_is_python_2_7(module: object) -> None:
     tree = ast.parse(inspect.getsource(module))  # type: ignore[arg-type]
     banned = (ast.JoinedStr, ast.AnnAssign, ast.NamedExpr, ast.Nonlocal, ast.MatMult)
-    allowed = {"division", "math", "dcm_zmp", "lipm_step", *steps.__dict__}
+    allowed = {"division", "math", "dcm_zmp", "lipm_step", "legs", "Any", *steps.__dict__}
     for node in ast.walk(tree):
         assert not isinstance(node, banned), ast.dump(node)
         if isinstance(node, ast.FunctionDef):
@@ -41,10 +41,15 @@ def test_the_source_is_python_2_7(module: object) -> None:
             assert {n.name for n in node.names} <= allowed  # math, and the engine's own files
         if isinstance(node, ast.ImportFrom) and node.module:
             assert node.module in {
+                "__future__",
+                "typing",
+                "naogait.engine",
                 "naogait.engine.steps",
                 "naogait.engine.pattern",
+                "naogait.engine.legs",
                 "steps",
                 "pattern",
+                "legs",
             }
         if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name):
             assert not (node.value.id == "math" and node.attr == "isfinite")  # not in 2.7

@@ -48,9 +48,9 @@ def test_gyro_damping_turns_the_support_ankle_against_the_body() -> None:
     m = EngineMotion(straight(0.0), 1.0)
     m.reset(1, 0.002, 5)
     q0 = np.tile(m.q0, (1, 1))
-    outs = [{"support": "left", "mode": "walk"}]
-    q = q0.copy()
-    m._damp(q, outs, np.array([[0.4, 1.0]]))
+    out = {"support": "left", "mode": "walk"}
+    meas = [0.0] * 7 + [0.4, 1.0]
+    q = np.array([m.robots[0].finish(out, m.q0.tolist(), meas)])
     p, j = m.params, c.JOINT_INDEX
     assert q[0, j["LAnklePitch"]] - q0[0, j["LAnklePitch"]] == pytest.approx(0.5 * p.gyro_pitch)
     assert q[0, j["LAnkleRoll"]] - q0[0, j["LAnkleRoll"]] == pytest.approx(0.2 * p.gyro_roll)

@@ -38,6 +38,9 @@ RANGES: Final = {
     "gyro_hip_roll": (0.0, 0.2, "s, support hip roll [rad] per torso roll rate [rad/s]"),
 }
 
+#: The gyro damping's gains (of the robot code, :class:`naogait.engine.robot.EngineRobot`).
+GYRO_GAINS: Final = ("gyro_pitch", "gyro_roll", "gyro_hip_roll")
+
 
 @dataclass(frozen=True)
 class EngineParams:
@@ -94,4 +97,4 @@ def load_engine_params(path: str | Path) -> EngineParams:
     return engine_params_from_dict(table, str(path))
 
 
-__all__ = ["RANGES", "EngineParams", "engine_params_from_dict", "load_engine_params"]
+__all__ = ["GYRO_GAINS", "RANGES", "EngineParams", "engine_params_from_dict", "load_engine_params"]

@@ -86,18 +86,21 @@ def engine_walk(
     window: float = 2.0,
     sim: SimModel | None = None,
     goal: tuple[float, float, float] | None = None,
+    robot_ik: bool = False,
 ) -> list[EngineWalk]:
     """Walk with the engine for ``duration`` [s] following ``commands`` ((t, vx, vy, turn)),
     in ``worlds`` worlds (on ``models`` if given), with per-world extra controls (pushes) and
     calibration offsets; with ``goal`` (x, y [m], yaw [rad]) walking to that pose from the
-    last command's time on; one :class:`EngineWalk` per world."""
+    last command's time on; ``robot_ik``: the IK by the robot's code per world
+    (:class:`~naogait.engine.motion.EngineMotion`); one :class:`EngineWalk` per world."""
     duration = check_duration(duration)
     cfg = cfg or SimConfig()
     sim = sim or engine_model(cfg)
     t_goal = max(c[0] for c in commands) if commands else 0.0
     motion = EngineMotion(
-        commands, duration, params, sole_name=cfg.sole, goal=goal, goal_time=t_goal
-    )
+        commands, duration, params, sole_name=cfg.sole, goal=goal, goal_time=t_goal,
+        robot_ik=robot_ik,
+    )  # fmt: skip
     data = mujoco.MjData(sim.mj)
     sim.set_posture(data, motion.q0)
     state0 = sim.state(data)

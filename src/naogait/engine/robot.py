@@ -1,0 +1,217 @@
+"""One robot's whole engine tick (robot code, like :mod:`naogait.engine.core`: the Nao's
+Python 2.7 and Python 3, no numpy): readings in, 24 joint targets out, every 10 ms.
+
+:class:`EngineRobot` wraps a :class:`~naogait.engine.core.WalkEngine` with what sits between
+it and the servos:
+
+* the **state estimate** (:class:`Estimator`): the CoM (x, y) and its velocity in the engine's
+  odometry frame from the support leg's joint encoders (the leg's kinematics,
+  :func:`naogait.engine.legs.leg_fk`), the inertial angles (roll, pitch) and the support
+  sole's pose the engine holds; the feet's loads from the FSRs; the torso's tilt; the gyro;
+* the **latency model**: the estimate reaches the engine ``latency`` ticks late (in the
+  simulation the modelled sensing delay; on the robot 0, its delay is real);
+* the **inverse kinematics** (:func:`naogait.engine.legs.coupled_ik`; an unreachable pose
+  keeps the last targets and is counted);
+* the **gyro damping** of the support legs and the joint ranges; a fallen robot crouches.
+
+A reading is 24 floats: the 12 leg joints' measured angles [rad] (left HipYawPitch ..
+AnkleRoll, then right), the inertial angles x, y [rad], the gyro x, y [rad/s] and the 8 FSRs
+[N] (left FL, FR, RL, RR, then right). The simulation (:mod:`naogait.engine.motion`) runs this
+code for every world, with the same IK vectorised over the worlds (tested equal).
+"""
+
+from __future__ import division
+
+import math
+
+MYPY = False
+if MYPY:  # for the type comments only: the robot's Python 2.7 has no typing module
+    from typing import Any  # noqa: F401 (used in the type comments)
+
+try:
+    from naogait.engine import legs
+except ImportError:  # on the robot: the engine's files side by side
+    import legs  # type: ignore[import-not-found,no-redef]
+
+CYCLE = 0.01
+#: The CoM velocity's first-order filter per tick, and the gyro's (10-ms time constants).
+VELOCITY_FILTER = 0.5
+GYRO_FILTER = 0.5
+READING = 24
+
+
+def finite(values):
+    # type: (list[float]) -> bool
+    return all(v == v and abs(v) != float("inf") for v in values)
+
+
+class Estimator:
+    """The measured state (module docstring) of one robot: ``(cx, cy, vx, vy, load_left,
+    load_right, tilt, gyro_x, gyro_y)`` [m, m/s, N, rad, rad/s], or None for a reading that is
+    not finite (the estimate's memory is then dropped)."""
+
+    def __init__(self, body, com_offset):
+        # type: (dict[str, Any], tuple[float, float, float]) -> None
+        self.body = body
+        self.com_offset = [float(v) for v in com_offset]
+        self.prev = None  # type: tuple[str, list[float]] | None
+        self.vel = [0.0, 0.0]
+
+    def __call__(self, reading, stance, pose):
+        # type: (list[float], str, list[float]) -> list[float] | None
+        if len(reading) != READING or not finite(reading):
+            self.prev = None
+            return None
+        q = reading[0:6] if stance == "left" else reading[6:12]
+        roll, pitch = reading[12], reading[13]
+        R_ta, p_ta = legs.leg_fk(q, stance, self.body)  # the support ankle in the torso frame
+        p_ts = [p_ta[i] - R_ta[i][2] * self.body["foot_height"] for i in range(3)]
+        R_st = legs.transpose(R_ta)  # the torso in the sole frame
+        p_st = [-v for v in legs.apply(R_st, p_ts)]
+        yaw = pose[2] + math.atan2(R_st[1][0], R_st[0][0])
+        R_wt = legs.mul(legs.mul(legs.rz(yaw), legs.ry(pitch)), legs.rx(roll))
+        torso = legs.apply(legs.mul(R_wt, R_ta), p_st)
+        off = legs.apply(R_wt, self.com_offset)
+        com = [pose[0] + torso[0] + off[0], pose[1] + torso[1] + off[1]]
+        if self.prev is not None and self.prev[0] == stance:
+            raw = [(com[i] - self.prev[1][i]) / CYCLE for i in range(2)]
+        else:
+            raw = list(self.vel)
+        self.vel = [self.vel[i] + VELOCITY_FILTER * (raw[i] - self.vel[i]) for i in range(2)]
+        self.prev = (stance, com)
+        loads = [sum(reading[16:20]), sum(reading[20:24])]
+        tilt = math.acos(max(-1.0, min(1.0, math.cos(roll) * math.cos(pitch))))
+        return com + list(self.vel) + loads + [tilt, reading[14], reading[15]]
+
+
+class Commands:
+    """What the engine is told, and when: ``commands`` (t [s], vx, vy [m/s], turn [rad/s]),
+    and, with ``goal`` (x, y [m], yaw [rad] in the odometry frame), walking to that pose from
+    ``goal_time`` [s] on (:meth:`~naogait.engine.core.WalkEngine.walk_to`)."""
+
+    def __init__(self, commands, goal=None, goal_time=0.0):
+        # type: (list[Any], Any, float) -> None
+        self.commands = sorted([float(v) for v in cmd] for cmd in commands)
+        self.goal = None if goal is None else [float(v) for v in goal]
+        self.goal_time = float(goal_time)
+        self.k = 0
+        self.goal_sent = False
+
+    def apply(self, engines, t):
+        # type: (list[Any], float) -> list[str]
+        """Tell ``engines`` what is due at time ``t`` [s]; the clipping warnings."""
+        warn = []  # type: list[str]
+        if self.goal is not None and not self.goal_sent and t >= self.goal_time - 1e-9:
+            for e in engines:
+                e.walk_to(*self.goal)
+            self.goal_sent = True
+        while self.k < len(self.commands) and self.commands[self.k][0] <= t + 1e-9:
+            _, vx, vy, w = self.commands[self.k]
+            for e in engines:
+                said = e.command(vx, vy, w)
+            warn += ["t = %.2f s: %s" % (t, m) for m in said]
+            self.k += 1
+        return warn
+
+
+def pose(x, y, z, yaw):
+    # type: (float, float, float, float) -> tuple[list[list[float]], list[float]]
+    return legs.rz(yaw), [x, y, z]
+
+
+class EngineRobot:
+    """The engine tick of one robot (module docstring). ``body``: the robot's numbers
+    (:mod:`naogait.engine.legs`, and ``foot_height`` [m], ``base`` (24) [rad] the posture of
+    the joints the engine does not move, ``crouch`` (24) [rad]); ``gains``: ``gyro_pitch``,
+    ``gyro_roll``, ``gyro_hip_roll`` [s]; ``latency``: ticks."""
+
+    def __init__(self, engine, body, gains, latency):
+        # type: (Any, dict[str, Any], dict[str, Any], int) -> None
+        self.engine = engine
+        self.body = body
+        self.gains = dict(gains)
+        self.latency = int(latency)
+        self.estimator = Estimator(body, engine.com_offset)
+        self.delay = []  # type: list[list[float] | None]
+        self.gyro = [0.0, 0.0]
+        self.last = None  # type: list[float] | None
+        self.unreachable = 0
+
+    def sense(self, reading):
+        # type: (list[float]) -> list[float] | None
+        """The estimate of ``reading``, and the one ``latency`` ticks old (None until then)."""
+        e = self.engine
+        self.delay.append(self.estimator(reading, e.stance, e.feet[e.stance]))
+        return self.delay.pop(0) if len(self.delay) > self.latency else None
+
+    def plan(self, meas):
+        # type: (list[float] | None) -> dict[str, Any]
+        return self.engine.tick(meas)
+
+    def ik(self, out):
+        # type: (dict[str, Any]) -> list[float]
+        """The 24 targets of the engine's poses ``out`` before damping (the last ones if the
+        pose is unreachable)."""
+        b = self.body
+        tor, lf, rf = out["torso"], out["left"], out["right"]
+        h = b["foot_height"]
+        left = out["support"] != "right"
+        free_z = rf[2] if left else lf[2]
+        grounded = math.exp(-max(free_z, 0.0) / legs.GROUNDED_HEIGHT)
+        T_l, T_r = pose(lf[0], lf[1], lf[2] + h, lf[3]), pose(rf[0], rf[1], rf[2] + h, rf[3])
+        sup, free = (T_l, T_r) if left else (T_r, T_l)
+        try:
+            q_l, q_r = legs.coupled_ik(
+                pose(*tor),
+                sup,
+                free,
+                "left" if left else "right",
+                grounded,
+                b,
+            )
+        except legs.Unreachable:
+            self.unreachable += out["mode"] != "fallen"
+            return list(self.last if self.last is not None else b["base"])
+        q = list(b["base"])
+        for side, ql in (("left", q_l), ("right", q_r)):
+            for k, j in enumerate(b["legs"][side]):
+                q[j] = ql[k]
+        return self.clip(q)
+
+    def clip(self, q):
+        # type: (list[float]) -> list[float]
+        lo, hi = self.body["lower"], self.body["upper"]
+        return [max(lo[j], min(hi[j], q[j])) for j in range(len(q))]
+
+    def finish(self, out, q, meas):
+        # type: (dict[str, Any], list[float], list[float] | None) -> list[float]
+        """The targets ``q`` (the IK's, 24) with the gyro damping of the support legs (the
+        filtered torso rate turns the support ankle pitch and roll and the hip roll against
+        the body's rotation; half on each leg in double support), clipped; the crouch if the
+        robot has fallen."""
+        self.last = list(q)
+        if out["mode"] == "fallen":
+            return list(self.body["crouch"])
+        if meas is None:
+            return list(q)
+        for i in range(2):
+            self.gyro[i] += GYRO_FILTER * (meas[7 + i] - self.gyro[i])
+        g, idx, q = self.gains, self.body["legs"], list(q)
+        for side in ("left", "right"):
+            w = 1.0 if out["support"] == side else 0.5 if out["support"] == "double" else 0.0
+            q[idx[side][4]] += w * g["gyro_pitch"] * self.gyro[1]
+            q[idx[side][5]] += w * g["gyro_roll"] * self.gyro[0]
+            q[idx[side][1]] += w * g["gyro_hip_roll"] * self.gyro[0]
+        return self.clip(q)
+
+    def tick(self, reading):
+        # type: (list[float]) -> list[float]
+        """One 10-ms tick on the robot: the 24 joint targets for ``reading``."""
+        meas = self.sense(reading)
+        out = self.plan(meas)
+        return self.finish(out, self.ik(out), meas)
+
+    def first(self):
+        # type: () -> list[float]
+        """The standing targets before the first tick."""
+        return self.ik(self.engine._out("double"))
