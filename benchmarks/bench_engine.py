@@ -6,7 +6,9 @@ Run: .venv/bin/python benchmarks/bench_engine.py [--gait double-support] [--worl
 
 All in one run, on the same machine, best of ``--repeats``:
 
-1. the core's tick (``WalkEngine.tick`` with a measurement, walking), plain Python [µs];
+1. the core's tick (``WalkEngine.tick`` with a measurement, walking), plain Python [µs], and
+   the robot's whole tick (``EngineRobot.tick``: the estimate, the core, the coupled IK, the
+   gyro damping: what ``export --engine`` runs every 10 ms) on a simulated walk's readings;
 2. one world: a 10-s engine walk at 0.1 m/s against open-loop ``simulate`` of ``--gait``;
 3. ``--worlds`` worlds on ``--threads`` threads: ``engine_walk(worlds=...)`` against
    ``simulate_batch`` of as many copies of the gait; goal: engine / open >= 0.5.
@@ -34,6 +36,7 @@ from naogait.engine.run import engine_model, engine_walk
 from naogait.pipeline import prepare
 from naogait.sim.config import SimConfig
 from naogait.sim.playback import simulate, simulate_batch
+from naogait.sim.sensing import SensorReader
 
 WALK = 10.0
 
@@ -50,6 +53,26 @@ def core_tick_us(n: int = 5000) -> float:
     return (time.perf_counter() - t0) / n * 1e6
 
 
+def robot_tick_us() -> float:
+    """The robot code's whole tick on the readings of a 3-s simulated walk at 0.2 m/s [µs]."""
+    from naogait.engine.robot import Commands
+    from naogait.engine.run import run_engine
+
+    cfg = SimConfig()
+    r = run_engine(straight(0.2), 3.0, cfg=cfg, robot_ik=True, record=True)
+    sim, s = r.sim, r.run.sensors[0, r.run.n_settle :: 5]
+    q = r.run.states[0, r.run.n_settle :: 5, 1 : 1 + sim.mj.nq]
+    sensors = SensorReader(sim, cfg.fsr_max)(s, q)
+    readings = r.motion.readings(sensors)
+    fresh = EngineMotion(straight(0.2), 3.0, robot_ik=True)
+    bot, sched = fresh.robots[0], Commands(fresh.commands)
+    t0 = time.perf_counter()
+    for k, reading in enumerate(readings):
+        sched.apply([bot.engine], k * 0.01)
+        bot.tick(reading)
+    return (time.perf_counter() - t0) / len(readings) * 1e6
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--gait", default="double-support")
@@ -64,6 +87,7 @@ def main() -> None:
     simulate(jt, cfg)  # warm-up: model builds, numba caches
     engine_walk(straight(0.1), 1.0, sim=sim)
     print(f"1. the core's tick, plain Python: {core_tick_us():.1f} µs (the cycle is 10 ms)")
+    print(f"   the robot's whole tick (estimate, core, IK, damping): {robot_tick_us():.0f} µs")
     t_open = best(lambda: simulate(jt, cfg), args.repeats)
     t_eng = best(lambda: engine_walk(straight(0.1), WALK, sim=sim), args.repeats)
     r_open, r_eng = walk / t_open, WALK / t_eng

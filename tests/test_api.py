@@ -46,6 +46,7 @@ def test_wrong_types_are_refused_with_a_naogait_error() -> None:
         "walk(to='x')": lambda: ng.walk(to="x"),
         "prepare(3)": lambda: ng.prepare(3),
         "export_naoqi(None, ...)": lambda: ng.export_naoqi(None, None, "naoqi", None),
+        "export_engine(None, ...)": lambda: ng.export_engine(None, 1.0, None, "naoqi", None),
         "check_export(None, 4)": lambda: ng.check_export(None, 4.0),
         "replay_data(None)": lambda: ng.replay_data(None),
         "SimConfig(timestep='a')": lambda: ng.SimConfig(timestep="a"),

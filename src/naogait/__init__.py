@@ -129,6 +129,8 @@ _API = {
     "EngineParams": ("naogait.engine.params", "EngineParams"),
     "EngineMotion": ("naogait.engine.motion", "EngineMotion"),
     "engine_walk": ("naogait.engine.run", "engine_walk"),
+    "EngineRobot": ("naogait.engine.robot", "EngineRobot"),
+    "export_engine": ("naogait.export.bundle", "export_engine"),
     "engine_trials": ("naogait.engine.evaluate", "engine_trials"),
     "engine_pushes": ("naogait.engine.pushes", "engine_pushes"),
 }

@@ -39,18 +39,8 @@ def test_the_source_is_python_2_7(module: object) -> None:
             assert node.returns is None and all(x.annotation is None for x in node.args.args)
         if isinstance(node, ast.Import | ast.ImportFrom):
             assert {n.name for n in node.names} <= allowed  # math, and the engine's own files
-        if isinstance(node, ast.ImportFrom) and node.module:
-            assert node.module in {
-                "__future__",
-                "typing",
-                "naogait.engine",
-                "naogait.engine.steps",
-                "naogait.engine.pattern",
-                "naogait.engine.legs",
-                "steps",
-                "pattern",
-                "legs",
-            }
+        if isinstance(node, ast.ImportFrom):  # the engine's own files, relative: one package
+            assert node.module in {"__future__", "typing"} or node.level == 1, ast.dump(node)
         if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name):
             assert not (node.value.id == "math" and node.attr == "isfinite")  # not in 2.7
 

@@ -58,21 +58,32 @@ class _Post:
 
 
 class FakeRobot:
-    def __init__(self, jt: JointTrajectory, cfg: SimConfig | None = None) -> None:
+    """The robot standing in the first posture of ``jt``, or (``jt`` None) in the posture
+    ``q0`` (24) [rad] on the model of every joint (the engine's)."""
+
+    def __init__(
+        self, jt: JointTrajectory | None, cfg: SimConfig | None = None, q0: Any = None
+    ) -> None:
+        from naogait.sim.model import sim_model
         from naogait.sim.sensing import SensorReader
 
         self.cfg = (cfg or SimConfig()).replace(feedforward=False)
-        self.sim = playback_model(jt, self.cfg)
-        self.data = mujoco.MjData(self.sim.mj)
-        mujoco.mj_setState(
-            self.sim.mj, self.data, initial_state(jt, self.sim), mujoco.mjtState.mjSTATE_FULLPHYSICS
-        )
+        if jt is None:
+            self.sim = sim_model(self.cfg.servo, self.cfg.timestep, sole_name=self.cfg.sole)
+            self.data = mujoco.MjData(self.sim.mj)
+            self.sim.set_posture(self.data, np.asarray(q0, dtype=float))
+            state, first = self.sim.state(self.data), np.asarray(q0, dtype=float)
+        else:
+            self.sim = playback_model(jt, self.cfg)
+            self.data = mujoco.MjData(self.sim.mj)
+            state, first = initial_state(jt, self.sim), jt.q[0]
+        mujoco.mj_setState(self.sim.mj, self.data, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
         mujoco.mj_forward(self.sim.mj, self.data)  # the sensors of the standing robot
         self.reader = SensorReader(self.sim, self.cfg.fsr_max)
         self.now = 0.0
         act = self.sim.ctrl_idx >= 0
         self.motor_joints = np.flatnonzero(act)
-        self.target = jt.q[0].copy()
+        self.target = first.copy()
         self.previous = self.target.copy()
         m = self.sim.mj
         self.kp = m.actuator_gainprm[: self.sim.n_motors, 0]
@@ -86,6 +97,10 @@ class FakeRobot:
         self.status = 0
         self.family = "Standing"
         self.read_delay = 0.0
+        #: ALMemory serves the sensors as they were this long ago [s] (the robot's sensing
+        #: delay; 0: as they are).
+        self.sensor_delay = 0.0
+        self.history: list[tuple[float, np.ndarray, np.ndarray]] = []
         self.angle_offset = (0.0, 0.0)  # added to the inertial angles [rad]
         self.life = "solitary"
         self.breath = True
@@ -127,6 +142,8 @@ class FakeRobot:
             force = self.push[1] if self.push is not None and pushing else 0.0
             self.data.xfrc_applied[self.sim.torso_body, 0] = force
             mujoco.mj_step(self.sim.mj, self.data)
+            snapshot = (np.asarray(self.data.sensordata).copy(), np.asarray(self.data.qpos).copy())
+            self.history = [*self.history[-40:], (t + self.cfg.timestep, *snapshot)]
         self.previous = self.target.copy()
         self.now += n * self.cfg.timestep
         self.torso.append(np.asarray(self.data.qpos[:3]).copy())
@@ -135,11 +152,18 @@ class FakeRobot:
     def getListData(self, keys: list[str]) -> list[float]:
         if self.read_delay > 0.0:
             self.sleep(self.read_delay)
-        sens = self.reader(np.asarray(self.data.sensordata)[None], np.asarray(self.data.qpos)[None])
+        data, qpos = np.asarray(self.data.sensordata), np.asarray(self.data.qpos)
+        old = [h for h in self.history if h[0] <= self.now - self.sensor_delay + 1e-9]
+        if self.sensor_delay > 0.0 and old:
+            data, qpos = old[-1][1], old[-1][2]
+        sens = self.reader(data[None], qpos[None])
         r = np.concatenate([sens.gyro[0, :2], sens.angles[0], sens.fsr[0]])
         r[2] += self.angle_offset[0]
         r[3] += self.angle_offset[1]
         values = dict(zip(_SENSOR_KEYS, [*r[:4], *(r[4:] / c.GRAVITY)], strict=True))
+        values.update(
+            {c.POSITION_KEYS[j]: float(sens.q[0, k]) for k, j in enumerate(c.JOINT_NAMES)}
+        )
         return [float(self._value(k, values)) for k in keys]
 
     def _value(self, key: str, sensors: dict[str, float]) -> float:
@@ -231,6 +255,8 @@ def _sensor_keys() -> tuple[str, ...]:
 
 
 _SENSOR_KEYS = _sensor_keys()
+#: The modules an export folder holds (imported afresh by every script run).
+_ROBOT_MODULES = ("naogait_control", "naogait_guard", "naogait_engine")
 
 
 def modules(robot: FakeRobot) -> dict[str, types.ModuleType]:
@@ -266,7 +292,7 @@ def run_script(
     monkeypatch.setattr(time, "sleep", robot.sleep)
     monkeypatch.setattr(builtins, "input", lambda prompt="": answer)
     monkeypatch.setattr(sys, "argv", [script, *(args or [])])
-    for mod in ("naogait_control", "naogait_guard"):
+    for mod in [m for m in sys.modules if m.split(".")[0] in _ROBOT_MODULES]:
         monkeypatch.delitem(sys.modules, mod, raising=False)
     monkeypatch.syspath_prepend(str(folder))
     with pytest.raises(SystemExit) as done:

@@ -1,6 +1,7 @@
-"""The online walk engine's options for the verbs that measure a walk (``robustness``,
-``pushes``): ``--engine [--velocity VX,VY,OMEGA_DEG] [--engine-config FILE.toml]`` in place of
-the GAIT (docs/engine.md)."""
+"""The online walk engine's options: for the verbs that measure a walk (``robustness``,
+``pushes``) ``--engine [--velocity VX,VY,OMEGA_DEG] [--engine-config FILE.toml]`` in place of
+the GAIT; for the verbs that walk it (``walk``, ``export``) the commands from ``--velocity``
+and ``--duration``, ``--commands FILE.toml`` or ``--to X,Y,YAW_DEG`` (docs/engine.md)."""
 
 from __future__ import annotations
 
@@ -13,6 +14,9 @@ from naogait.cli.common import UsageError, parse_triple
 if TYPE_CHECKING:
     from naogait.engine.motion import Command
     from naogait.engine.params import EngineParams
+
+#: The engine's commands for a walk: (commands, duration [s], goal pose or None).
+Walk = tuple["list[Command]", float, "tuple[float, float, float] | None"]
 
 #: The speed the engine walks at when measured without --velocity (the thesis gaits' speed).
 DEFAULT_VELOCITY = "0.07,0,0"
@@ -59,3 +63,33 @@ def engine_setup(
         raise UsageError(f"{verb}: --velocity 0,0,0 does not walk")
     params = load_engine_params(args.engine_config) if args.engine_config else EngineParams()
     return straight(vx, vy, math.radians(om)), params, f"engine {vx:g},{vy:g},{om:g}"
+
+
+def engine_commands(args: argparse.Namespace, verb: str, params: EngineParams) -> Walk:
+    """The commands, the duration [s] and the goal of ``--to X,Y,YAW_DEG`` (stand 0.5 s, then
+    walk to the pose; by default long enough for a quarter of the engine's speeds, plus 12 s),
+    ``--commands FILE`` (until 4 s after the last) or ``--velocity VX,VY,W --duration S``
+    (stand 0.5 s, then walk S)."""
+    from naogait.engine.motion import straight
+    from naogait.engine.run import MAX_DURATION, load_commands
+
+    if args.to:
+        x, y, yaw = parse_triple(args.to, "--to")
+        goal = (x, y, math.radians(yaw))
+        need = math.hypot(x, y) / (0.25 * max(params.max_vx, 1e-3))
+        need += abs(goal[2]) / (0.25 * max(params.max_turn, 1e-3)) + 12.0
+        duration = args.duration if args.duration is not None else min(need, MAX_DURATION)
+        return straight(0.0), duration, goal
+    if args.commands:
+        commands = load_commands(args.commands)
+        duration = args.duration if args.duration is not None else commands[-1][0] + 4.0
+        return commands, duration, None
+    if not args.velocity:
+        raise UsageError(
+            f"{verb}: --engine needs --velocity VX,VY,W (with --duration S), --commands FILE "
+            "or --to X,Y,YAW"
+        )
+    if args.duration is None:
+        raise UsageError(f"{verb}: --velocity needs --duration S")
+    vx, vy, om = parse_triple(args.velocity, "--velocity")
+    return straight(vx, vy, math.radians(om)), args.duration + 0.5, None

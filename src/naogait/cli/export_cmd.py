@@ -13,7 +13,6 @@ from typing import TYPE_CHECKING
 
 from naogait.cli.common import (
     UsageError,
-    add_gait_arg,
     add_rate,
     add_sim_args,
     finite_float,
@@ -30,8 +29,31 @@ if TYPE_CHECKING:
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    add_gait_arg(p)
+    p.add_argument(
+        "gait", nargs="?", help="preset or a .toml gait or plan file (or --engine instead)"
+    )
     p.add_argument("--naoqi", metavar="DIR", required=True, help="output directory")
+    p.add_argument(
+        "--engine",
+        action="store_true",
+        help="export the online walk engine (runs on the robot every 10 ms; docs/engine.md) "
+        "instead of a GAIT, with --velocity and --duration, --commands or --to",
+    )
+    p.add_argument(
+        "--velocity", metavar="VX,VY,OMEGA", help="--engine: the command [m/s, m/s, deg/s]"
+    )
+    p.add_argument("--duration", type=finite_float, metavar="S", help="--engine: walk time [s]")
+    p.add_argument(
+        "--commands",
+        metavar="TOML",
+        help="--engine: a timed list of velocity commands ([[command]] t, vx, vy, turn_deg)",
+    )
+    p.add_argument(
+        "--to", metavar="X,Y,YAW_DEG", help="--engine: walk to this pose [m, m, deg] and stop"
+    )
+    p.add_argument(
+        "--engine-config", metavar="TOML", help="--engine: the engine's parameters (docs/engine.md)"
+    )
     p.add_argument(
         "--sdk",
         choices=SDKS,
@@ -119,6 +141,67 @@ def _settings(cfg: SimConfig) -> dict[str, str]:
     }
 
 
+def _engine_misuse(args: argparse.Namespace) -> None:
+    """One line for the options that do not go with (or need) --engine."""
+    engine_only = ("velocity", "duration", "commands", "to", "engine_config")
+    if not args.engine:
+        given = [f"--{n.replace('_', '-')}" for n in engine_only if getattr(args, n) is not None]
+        if given:
+            raise UsageError(f"export: {', '.join(given)} go with --engine")
+        if not args.gait:
+            raise UsageError("export: give a GAIT (a preset or a .toml file) or --engine")
+        return
+    if args.gait:
+        raise UsageError("export: --engine walks by itself: give a GAIT or --engine, not both")
+    for flag, bad in (
+        ("--closed-loop", args.closed_loop),
+        ("--controller", args.controller),
+        ("--csv", args.csv),
+        ("--slope", args.slope),
+        ("--arm-swing", args.arm_swing != 0.0),
+    ):
+        if bad:
+            raise UsageError(f"export: {flag} is not for --engine (it walks on a flat floor)")
+
+
+def _run_engine(args: argparse.Namespace, params: ScriptParams) -> int:
+    """``export --engine``: the checks of :mod:`naogait.export.engine_check`, then the folder."""
+    from naogait.cli.engine_args import engine_commands
+    from naogait.engine.params import EngineParams, load_engine_params
+    from naogait.engine.run import engine_motion
+    from naogait.export import safety
+    from naogait.export.bundle import export_engine
+    from naogait.export.engine_check import STOP_TIME, assess_engine, export_commands
+
+    engine = load_engine_params(args.engine_config) if args.engine_config else EngineParams()
+    commands, duration, goal = engine_commands(args, "export", engine)
+    out = output_dir(args.naoqi, force=args.force, what="--naoqi")
+    cfg = sim_config(args)
+    found, walk = assess_engine(
+        commands, duration, engine, params.transition, not args.no_sim_check, cfg, goal
+    )
+    forced = safety.enforce("the engine walk", found, args.force)
+    for v in forced:
+        print(f"naogait: forced past: {v}", file=sys.stderr)
+    total = duration + STOP_TIME
+    motion = engine_motion(
+        export_commands(commands, duration, goal), total, engine, cfg, goal, True
+    )
+    for msg in dict.fromkeys(motion.warnings + list(walk.warnings if walk else [])):
+        print(f"naogait: warning: {msg}", file=sys.stderr)
+    info = {
+        "engine": {"commands": [list(c) for c in motion.commands], "goal": goal},
+        "checks": {
+            "simulated": not args.no_sim_check,
+            "settings": _settings(safety.robot_sim_config(cfg)),
+        },
+        "simulated_walk": walk.summary() if walk else None,
+    }
+    for f in export_engine(motion, total, out, args.sdk, params, forced, info):
+        print(f"wrote {f}")
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
     from naogait.export import safety
     from naogait.export.bundle import export, gait_digest
@@ -126,14 +209,18 @@ def run(args: argparse.Namespace) -> int:
     from naogait.kinematics.summary import joints_csv
     from naogait.pipeline import prepare
 
-    closed = bool(args.closed_loop)
+    _engine_misuse(args)
+    closed = bool(args.closed_loop) or args.engine
     ip = args.ip or ("127.0.0.1" if closed else "nao.local")
     params = ScriptParams(ip, args.port, args.record_rate, args.transition)
     if closed and not params.local:
+        what = "engine" if args.engine else "closed-loop"
         raise UsageError(
-            f"--ip {ip}: the closed-loop script runs on the robot itself (127.0.0.1): a 10-ms "
+            f"--ip {ip}: the {what} script runs on the robot itself (127.0.0.1): a 10-ms "
             "loop cannot hold over the network (docs/export.md)"
         )
+    if args.engine:
+        return _run_engine(args, params)
     if closed and args.csv:
         raise UsageError("--csv is for the open-loop export")
     out = output_dir(args.naoqi, force=args.force, what="--naoqi")

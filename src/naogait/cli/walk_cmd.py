@@ -194,9 +194,9 @@ def _run_engine(args: argparse.Namespace) -> int:
     """``walk --engine --velocity VX,VY,W --duration S`` or ``--commands FILE``."""
     import sys
 
-    from naogait.engine.motion import straight
+    from naogait.cli.engine_args import engine_commands
     from naogait.engine.params import EngineParams, load_engine_params
-    from naogait.engine.run import MAX_DURATION, engine_walk, load_commands
+    from naogait.engine.run import engine_walk
 
     if not args.engine:
         raise UsageError("walk: --commands and --engine-config go with --engine")
@@ -204,26 +204,8 @@ def _run_engine(args: argparse.Namespace) -> int:
         raise UsageError("walk: --engine takes --velocity, --to or --commands (not --suite)")
     if args.controller or args.closed_loop:
         raise UsageError("walk: --engine closes its own loop (no --closed-loop)")
-    goal = None
     params = load_engine_params(args.engine_config) if args.engine_config else EngineParams()
-    if args.to:
-        x, y, yaw = parse_triple(args.to, "--to")
-        goal = (x, y, math.radians(yaw))
-        commands = straight(0.0)  # stand, then the pose controller from 0.5 s
-        # a quarter of the engine's speeds on average (the pose controller slows down near
-        # the pose), and 12 s to settle
-        need = math.hypot(x, y) / (0.25 * max(params.max_vx, 1e-3))
-        need += abs(goal[2]) / (0.25 * max(params.max_turn, 1e-3)) + 12.0
-        duration = args.duration if args.duration is not None else min(need, MAX_DURATION)
-    elif args.commands:
-        commands = load_commands(args.commands)
-        duration = args.duration if args.duration is not None else commands[-1][0] + 4.0
-    else:
-        if args.duration is None:
-            raise UsageError("walk: --velocity needs --duration S")
-        vx, vy, om = parse_triple(args.velocity, "--velocity")
-        commands = straight(vx, vy, math.radians(om))
-        duration = args.duration + 0.5
+    commands, duration, goal = engine_commands(args, "walk", params)
     cfg = sim_config(args)
     out = output_dir(args.out, args.force, "--out") if args.out else None
     (w,) = engine_walk(commands, duration, params, cfg, goal=goal)

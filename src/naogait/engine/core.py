@@ -14,29 +14,8 @@ exchange from the FSRs, the modes — is in docs/engine.md; the step geometry is
 
 import math
 
-try:
-    from naogait.engine.pattern import dcm_zmp, lipm_step
-    from naogait.engine.steps import (
-        MIN_SEPARATION,
-        clip,
-        clip_command,
-        hermite,
-        nominal_step,
-        rot,
-        speed_fix,
-        wrap,
-    )
-except ImportError:  # on the robot: the engine's files side by side
-    from pattern import dcm_zmp, lipm_step  # type: ignore[no-redef,import-not-found]
-    from steps import (  # type: ignore[no-redef,import-not-found]
-        MIN_SEPARATION,
-        clip,
-        clip_command,
-        hermite,
-        rot,
-        speed_fix,
-        wrap,
-    )
+from .pattern import dcm_zmp, lipm_step
+from .steps import MIN_SEPARATION, clip, clip_command, hermite, nominal_step, rot, speed_fix, wrap
 
 GRAVITY = 9.81
 CYCLE = 0.01

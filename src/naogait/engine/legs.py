@@ -159,21 +159,21 @@ def coupled_ik(torso, support, free, support_side, grounded, body, weights=(1.0,
     scale = 1.0 + GROUNDED_GAIN * grounded
     winv = [1.0 / max(w * scale, 1e-9) for w in weights] + [1.0 / W_TORSO_YAW]
 
+    frames = {}  # type: dict[float, tuple[Any, Any, list[float]]]
+
     def legs(x):
         # type: (list[float]) -> tuple[list[float], list[float]]
-        R_t = mul(rz(x[3]), torso[0])
-        R_ti = transpose(R_t)
-        p_ti = [-v for v in apply(R_ti, torso[1])]
-
-        def local(R, p):
-            # type: (list[list[float]], list[float]) -> tuple[list[list[float]], list[float]]
-            q = apply(R_ti, p)
-            return mul(R_ti, R), [q[i] + p_ti[i] for i in range(3)]
-
+        if x[3] not in frames:  # the support leg depends on the torso's yaw only
+            R_ti = transpose(mul(rz(x[3]), torso[0]))
+            p_ti = [-v for v in apply(R_ti, torso[1])]
+            p_s = apply(R_ti, support[1])
+            at = [p_s[i] + p_ti[i] for i in range(3)]
+            frames[x[3]] = (R_ti, p_ti, leg_ik(mul(R_ti, support[0]), at, support_side, body))
+        R_ti, p_ti, q_s = frames[x[3]]
         R_f = from_bryant([a_star[i] + x[i] for i in range(3)])
-        q_s = leg_ik(*(local(*support) + (support_side, body)))
-        q_f = leg_ik(*(local(R_f, free[1]) + (free_side, body)))
-        return q_s, q_f
+        p_f = apply(R_ti, free[1])
+        at = [p_f[i] + p_ti[i] for i in range(3)]
+        return list(q_s), leg_ik(mul(R_ti, R_f), at, free_side, body)
 
     def mismatch(x):
         # type: (list[float]) -> float

@@ -70,7 +70,8 @@ class EngineMotion(Motion):
     (:meth:`~naogait.engine.core.WalkEngine.walk_to`). ``robot_ik``: each world's IK by the
     robot's own code (:meth:`~naogait.engine.robot.EngineRobot.ik`, what an export runs,
     faster for one world) instead of one vectorised call (faster for many; the two agree to
-    1e-8 rad, tests/engine/test_legs.py)."""
+    1e-8 rad, tests/engine/test_legs.py). ``record``: keep every tick's targets
+    (:attr:`log_q`, (W, 24) [rad] each)."""
 
     def __init__(
         self,
@@ -82,9 +83,10 @@ class EngineMotion(Motion):
         goal: tuple[float, float, float] | None = None,
         goal_time: float = 0.5,
         robot_ik: bool = False,
+        record: bool = False,
     ) -> None:
         self.params = params or EngineParams()
-        self.robot_ik = bool(robot_ik)
+        self.robot_ik, self.record = bool(robot_ik), bool(record)
         self.goal, self.goal_time = goal, float(goal_time)
         self.commands = sorted((float(t), float(a), float(b), float(w)) for t, a, b, w in commands)
         self._duration = float(duration)
@@ -102,6 +104,7 @@ class EngineMotion(Motion):
         self.reset(1, 0.002, 5)
         first = [e._out("double") for e in self.engines]
         self.q0 = np.array(self.robots[0].first()) if robot_ik else self._ik(first)[0]
+        self.reset(1, 0.002, 5)
 
     @property
     def duration(self) -> float:
@@ -125,9 +128,13 @@ class EngineMotion(Motion):
 
     def reset(self, worlds: int, dt: float, per_tick: int) -> None:
         self.robots = [self._robot() for _ in range(worlds)]
+        if hasattr(self, "q0"):  # each robot starts from the standing targets
+            for r in self.robots:
+                r.sent = self.q0.tolist()
         self.schedule = Commands(self.commands, self.goal, self.goal_time)
         self.log_support: list[list[str]] = []
         self.log_mode: list[list[str]] = []
+        self.log_q: list[np.ndarray] = []
 
     def first(self) -> Targets:
         return Targets(self.q0[None, None, :])
@@ -152,9 +159,13 @@ class EngineMotion(Motion):
             q = np.array([r.ik(o) for r, o in zip(self.robots, outs, strict=True)])
         else:
             q = self._ik(outs)
+        before = np.array([r.sent if r.sent is not None else self.q0 for r in self.robots])
         for i, r in enumerate(self.robots):
             q[i] = r.finish(outs[i], q[i].tolist(), meas[i])
-        return Targets(q[:, None, :])
+        if self.record:
+            self.log_q.append(q.copy())
+        # the DCM moves each target linearly over the cycle: the servos see that velocity
+        return Targets(q[:, None, :], ((q - before) / 0.01)[:, None, :])
 
     def _ik(self, outs: list[dict[str, object]]) -> np.ndarray:
         """Joint targets (W, 24) of the engines' poses: the coupled IK, clipped to the ranges."""
@@ -191,8 +202,9 @@ class EngineMotion(Motion):
 def body_spec(base: np.ndarray, crouch: np.ndarray) -> dict[str, object]:
     """The Nao's numbers for the robot code (:mod:`naogait.engine.legs`,
     :class:`~naogait.engine.robot.EngineRobot`), plain floats and lists: the leg geometry [m],
-    the 24 joints' ranges [rad], the legs' joint indices, the posture ``base`` (24) [rad] of the
-    joints the engine does not move and the ``crouch`` (24) [rad] of a fallen robot."""
+    the 24 joints' ranges [rad] and maximum velocities [rad/s], the legs' joint indices, the
+    posture ``base`` (24) [rad] of the joints the engine does not move and the ``crouch`` (24)
+    [rad] of a fallen robot."""
     return {
         "hip_y": c.HIP_OFFSET_Y,
         "hip_z": c.HIP_OFFSET_Z,
@@ -201,6 +213,7 @@ def body_spec(base: np.ndarray, crouch: np.ndarray) -> dict[str, object]:
         "foot_height": c.FOOT_HEIGHT,
         "lower": c.LOWER.tolist(),
         "upper": c.UPPER.tolist(),
+        "max_velocity": c.MAX_VELOCITY.tolist(),
         "legs": {s: [c.JOINT_INDEX[j] for j in c.LEG_JOINTS[s]] for s in ("left", "right")},
         "base": np.asarray(base, dtype=float).tolist(),
         "crouch": np.asarray(crouch, dtype=float).tolist(),

@@ -24,14 +24,11 @@ from __future__ import division
 
 import math
 
+from . import legs
+
 MYPY = False
 if MYPY:  # for the type comments only: the robot's Python 2.7 has no typing module
     from typing import Any  # noqa: F401 (used in the type comments)
-
-try:
-    from naogait.engine import legs
-except ImportError:  # on the robot: the engine's files side by side
-    import legs  # type: ignore[import-not-found,no-redef]
 
 CYCLE = 0.01
 #: The CoM velocity's first-order filter per tick, and the gyro's (10-ms time constants).
@@ -135,6 +132,7 @@ class EngineRobot:
         self.delay = []  # type: list[list[float] | None]
         self.gyro = [0.0, 0.0]
         self.last = None  # type: list[float] | None
+        self.sent = None  # type: list[float] | None
         self.unreachable = 0
 
     def sense(self, reading):
@@ -143,6 +141,13 @@ class EngineRobot:
         e = self.engine
         self.delay.append(self.estimator(reading, e.stance, e.feet[e.stance]))
         return self.delay.pop(0) if len(self.delay) > self.latency else None
+
+    def skip(self, ticks):
+        # type: (int) -> None
+        """The engine's ``ticks`` that a late loop missed, with nothing measured (its clock
+        keeps the wall clock's time)."""
+        for _ in range(int(ticks)):
+            self.engine.tick(None)
 
     def plan(self, meas):
         # type: (list[float] | None) -> dict[str, Any]
@@ -188,12 +193,13 @@ class EngineRobot:
         """The targets ``q`` (the IK's, 24) with the gyro damping of the support legs (the
         filtered torso rate turns the support ankle pitch and roll and the hip roll against
         the body's rotation; half on each leg in double support), clipped; the crouch if the
-        robot has fallen."""
+        robot has fallen; each joint moved from the last targets sent by at most its maximum
+        velocity over the tick (as ALMotion moves a joint toward a target)."""
         self.last = list(q)
         if out["mode"] == "fallen":
-            return list(self.body["crouch"])
+            return self.limit(self.body["crouch"])
         if meas is None:
-            return list(q)
+            return self.limit(q)
         for i in range(2):
             self.gyro[i] += GYRO_FILTER * (meas[7 + i] - self.gyro[i])
         g, idx, q = self.gains, self.body["legs"], list(q)
@@ -202,7 +208,19 @@ class EngineRobot:
             q[idx[side][4]] += w * g["gyro_pitch"] * self.gyro[1]
             q[idx[side][5]] += w * g["gyro_roll"] * self.gyro[0]
             q[idx[side][1]] += w * g["gyro_hip_roll"] * self.gyro[0]
-        return self.clip(q)
+        return self.limit(self.clip(q))
+
+    def limit(self, q):
+        # type: (list[float]) -> list[float]
+        """``q`` rate-limited from the targets sent last (``body["max_velocity"]`` [rad/s])."""
+        if self.sent is not None:
+            v, prev = self.body["max_velocity"], self.sent
+            q = [
+                prev[j] + max(-v[j] * CYCLE, min(v[j] * CYCLE, q[j] - prev[j]))
+                for j in range(len(q))
+            ]
+        self.sent = list(q)
+        return self.sent
 
     def tick(self, reading):
         # type: (list[float]) -> list[float]
@@ -213,5 +231,6 @@ class EngineRobot:
 
     def first(self):
         # type: () -> list[float]
-        """The standing targets before the first tick."""
-        return self.ik(self.engine._out("double"))
+        """The standing targets before the first tick (where the robot starts from)."""
+        self.sent = self.ik(self.engine._out("double"))
+        return list(self.sent)

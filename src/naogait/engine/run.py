@@ -73,6 +73,70 @@ def engine_model(cfg: SimConfig) -> SimModel:
     return sim_model(cfg.servo, cfg.timestep, sole_name=cfg.sole)
 
 
+@dataclass(frozen=True)
+class EngineRun:
+    """An engine walk as simulated: the :class:`~naogait.sim.simulator.Run`, the motion (its
+    engines, logs), the model and the state at release."""
+
+    run: Run
+    motion: EngineMotion
+    sim: SimModel
+    state0: np.ndarray
+
+    def walk(self, i: int, cfg: SimConfig, window: float = 2.0) -> EngineWalk:
+        """World ``i``'s :class:`EngineWalk` (``cfg``: the run's settings)."""
+        return _walk(self.run, i, self.sim, cfg, self.state0, self.motion, window)
+
+
+def engine_motion(
+    commands: Sequence[Command],
+    duration: float,
+    params: EngineParams | None = None,
+    cfg: SimConfig | None = None,
+    goal: tuple[float, float, float] | None = None,
+    robot_ik: bool = False,
+    record: bool = False,
+) -> EngineMotion:
+    """The engine's motion for ``commands`` over ``duration`` [s] (checked), with ``goal``
+    (x, y [m], yaw [rad]) walked to from the last command's time on."""
+    duration = check_duration(duration)
+    t_goal = max(cmd[0] for cmd in commands) if commands else 0.0
+    sole = (cfg or SimConfig()).sole
+    return EngineMotion(
+        commands, duration, params, sole_name=sole, goal=goal, goal_time=t_goal,
+        robot_ik=robot_ik, record=record,
+    )  # fmt: skip
+
+
+def run_engine(
+    commands: Sequence[Command],
+    duration: float,
+    params: EngineParams | None = None,
+    cfg: SimConfig | None = None,
+    worlds: int = 1,
+    models: Sequence[mujoco.MjModel] | None = None,
+    extra: np.ndarray | None = None,
+    offsets: np.ndarray | None = None,
+    threads: int = 1,
+    sim: SimModel | None = None,
+    goal: tuple[float, float, float] | None = None,
+    robot_ik: bool = False,
+    record: bool = False,
+) -> EngineRun:
+    """Simulate the engine (:func:`engine_walk`'s arguments; ``record``: keep the targets)."""
+    cfg = cfg or SimConfig()
+    sim = sim or engine_model(cfg)
+    motion = engine_motion(commands, duration, params, cfg, goal, robot_ik, record)
+    data = mujoco.MjData(sim.mj)
+    sim.set_posture(data, motion.q0)
+    state0 = sim.state(data)
+    n = len(models) if models is not None else worlds
+    run = Simulator(sim, cfg, models, threads).run(
+        motion, state0, n, duration, offsets=offsets, extra=extra, stop_on_fall=True
+    )
+    return EngineRun(run, motion, sim, state0)
+
+
 def engine_walk(
     commands: Sequence[Command],
     duration: float,
@@ -93,22 +157,12 @@ def engine_walk(
     calibration offsets; with ``goal`` (x, y [m], yaw [rad]) walking to that pose from the
     last command's time on; ``robot_ik``: the IK by the robot's code per world
     (:class:`~naogait.engine.motion.EngineMotion`); one :class:`EngineWalk` per world."""
-    duration = check_duration(duration)
     cfg = cfg or SimConfig()
-    sim = sim or engine_model(cfg)
-    t_goal = max(c[0] for c in commands) if commands else 0.0
-    motion = EngineMotion(
-        commands, duration, params, sole_name=cfg.sole, goal=goal, goal_time=t_goal,
-        robot_ik=robot_ik,
+    r = run_engine(
+        commands, duration, params, cfg, worlds, models, extra, offsets, threads, sim, goal,
+        robot_ik,
     )  # fmt: skip
-    data = mujoco.MjData(sim.mj)
-    sim.set_posture(data, motion.q0)
-    state0 = sim.state(data)
-    n = len(models) if models is not None else worlds
-    run = Simulator(sim, cfg, models, threads).run(
-        motion, state0, n, duration, offsets=offsets, extra=extra, stop_on_fall=True
-    )
-    return [_walk(run, i, sim, cfg, state0, motion, window) for i in range(n)]
+    return [r.walk(i, cfg, window) for i in range(len(r.run.n_steps))]
 
 
 def _walk(
@@ -175,4 +229,12 @@ def load_commands(path: str | Path) -> list[Command]:
     return sorted(out)
 
 
-__all__ = ["MAX_DURATION", "EngineWalk", "engine_walk", "load_commands"]
+__all__ = [
+    "MAX_DURATION",
+    "EngineRun",
+    "EngineWalk",
+    "engine_motion",
+    "engine_walk",
+    "load_commands",
+    "run_engine",
+]

@@ -25,12 +25,17 @@ from naogait.files import write_atomic
 NAOGAIT_FILES: Final = (
     "walk.json",
     "control.json",
+    "engine.json",
     "joints.csv",
     "naogait_control.py",
     "naogait_guard.py",
+    "naogait_engine/*.py",
     "play_walk_*.py",
+    "play_engine_*.py",
     MANIFEST,
 )
+#: The one sub-folder an export writes (the engine's robot code).
+SUBDIRS: Final = ("naogait_engine",)
 
 
 def is_naogait_file(name: str) -> bool:
@@ -47,10 +52,19 @@ def write_export(out: Path, files: Mapping[str, str], info: Mapping[str, Any]) -
     ``info``. Returns the written paths, the manifest last."""
     out.mkdir(parents=True, exist_ok=True)
     (out / MANIFEST).unlink(missing_ok=True)  # the folder is not a valid export until the end
+    for name in files:
+        (out / name).parent.mkdir(exist_ok=True)  # naogait_engine/ (one level, SUBDIRS)
     written = [write_atomic(out / name, text) for name, text in files.items()]
-    for old in out.iterdir():
-        if old.is_file() and is_naogait_file(old.name) and old.name not in files:
+    for old in [
+        *out.iterdir(),
+        *(p for d in SUBDIRS if (out / d).is_dir() for p in (out / d).iterdir()),
+    ]:
+        name = old.relative_to(out).as_posix()
+        if old.is_file() and is_naogait_file(name) and name not in files:
             old.unlink()
+    for d in SUBDIRS:
+        if (out / d).is_dir() and not any((out / d).iterdir()):
+            (out / d).rmdir()
     entries = {
         name: {"bytes": len(text.encode()), "sha256": digest(text)} for name, text in files.items()
     }
@@ -65,4 +79,4 @@ def read_manifest(out: Path) -> dict[str, Any]:
     return data
 
 
-__all__ = ["NAOGAIT_FILES", "digest", "is_naogait_file", "read_manifest", "write_export"]
+__all__ = ["NAOGAIT_FILES", "SUBDIRS", "digest", "is_naogait_file", "read_manifest", "write_export"]

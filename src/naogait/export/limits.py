@@ -78,6 +78,39 @@ def check_robot_ranges(ctl: ControllerConfig) -> None:
             )
 
 
+#: Engine numbers that reach the robot (``export --engine``): field -> (low, high), SI; the
+#: others are the engine's own ranges (:data:`naogait.engine.params.RANGES`). The gyro gains
+#: as the controller's; the engine's fall test no later than the guard's 45-deg ceiling; the
+#: speeds no faster than what was measured in simulation (docs/engine.md).
+ENGINE_ROBOT_RANGES: Final[dict[str, tuple[float, float]]] = {
+    "gyro_pitch": (0.0, 0.1),
+    "gyro_roll": (0.0, 0.1),
+    "gyro_hip_roll": (0.0, 0.1),
+    "fall_tilt": (10.0 * _D, 45.0 * _D),
+    "max_vx": (0.0, 0.3),
+    "max_vy": (0.0, 0.15),
+    "max_turn": (0.0, 1.0),
+}
+#: A motor of an engine walk may sit at its torque limit in simulation for at most this long
+#: in a row [s] (half of the default step: a servo saturated longer cannot hold its leg
+#: through a support phase); the defaults measure 0.07-0.13 s at 0.1-0.3 m/s.
+SATURATION_MAX: Final = 0.15
+
+
+def check_engine_ranges(params: object) -> None:
+    """Refuse (:class:`ParameterError`, never forceable) an engine number outside its robot
+    range (:data:`ENGINE_ROBOT_RANGES`)."""
+    for name, (lo, hi) in ENGINE_ROBOT_RANGES.items():
+        v = float(getattr(params, name))
+        if not lo <= v <= hi:
+            raise ParameterError(
+                f"engine {name}",
+                v,
+                f"must be in [{lo:.4g}, {hi:.4g}] (SI) to run on the robot "
+                "(docs/export.md; not exported even with --force)",
+            )
+
+
 _ANGLES: Final = frozenset({"max_ankle", "max_hip", "safety_tilt"})
 _UNITS: Final = {
     "gyro_ankle_pitch": "rad per rad/s",
@@ -157,13 +190,16 @@ def guard_limits(ctl: ControllerConfig | None = None) -> GuardLimits:
 
 
 __all__ = [
+    "ENGINE_ROBOT_RANGES",
     "FALL_HEIGHT_MIN",
     "FALL_TILT_MAX",
     "HEADING_TOLERANCE",
     "PATH_TOLERANCE_FRACTION",
     "PATH_TOLERANCE_M",
     "ROBOT_RANGES",
+    "SATURATION_MAX",
     "GuardLimits",
+    "check_engine_ranges",
     "check_robot_ranges",
     "guard_limits",
 ]
