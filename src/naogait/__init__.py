@@ -130,7 +130,7 @@ _API = {
     "EngineMotion": ("naogait.engine.motion", "EngineMotion"),
     "engine_walk": ("naogait.engine.run", "engine_walk"),
     "EngineRobot": ("naogait.engine.robot", "EngineRobot"),
-    "export_engine": ("naogait.export.bundle", "export_engine"),
+    "export_engine": ("naogait.engine.export", "export_engine"),
     "engine_trials": ("naogait.engine.evaluate", "engine_trials"),
     "engine_pushes": ("naogait.engine.pushes", "engine_pushes"),
 }

@@ -16,10 +16,10 @@ import pytest
 
 from naogait.cli.main import main
 from naogait.engine import core, robot
+from naogait.engine.export import MODULES, script_name
 from naogait.engine.motion import EngineMotion
 from naogait.engine.params import EngineParams
 from naogait.engine.run import run_engine
-from naogait.export.engine_export import MODULES, script_name
 from naogait.export.folder import read_manifest
 from naogait.model import constants as c
 from naogait.sim.config import SimConfig
@@ -169,3 +169,17 @@ def test_an_overrunning_loop_and_a_changed_file_stop_the_script(
     fake = FakeRobot(None, q0=walk["initialPosture"])
     assert run_script(changed, script_name("naoqi"), fake, monkeypatch) == 2
     assert "naogait_engine/core.py differs" in capsys.readouterr().err and not fake.commands
+
+
+def test_a_servo_held_at_its_torque_limit_is_found() -> None:
+    """The engine at 0.2 m/s holds a hip at its limit for longer than SATURATION_MAX (measured
+    0.21 s), at 0.1 m/s not (0.12 s)."""
+    from naogait.engine.export_checks import saturation
+    from naogait.engine.motion import straight
+    from naogait.export.limits import SATURATION_MAX
+
+    cfg = SimConfig()
+    slow = saturation(run_engine(straight(0.1), 8.0, cfg=cfg, robot_ik=True), cfg)
+    fast = saturation(run_engine(straight(0.2), 8.0, cfg=cfg, robot_ik=True), cfg)
+    assert slow == [] and fast, (slow, fast)
+    assert all("torque limit" in str(p) and f"at most {SATURATION_MAX:g} s" in str(p) for p in fast)

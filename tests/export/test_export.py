@@ -59,9 +59,9 @@ def test_scripts_are_python2_and_python3_and_call_real_apis(sdk: str) -> None:
     from lib2to3.pgen2 import driver
 
     from naogait.control import core
+    from naogait.engine.export import MODULES, engine_script
     from naogait.export import guard
     from naogait.export.closed_loop import closed_loop_script
-    from naogait.export.engine_export import MODULES, engine_script
 
     params = ScriptParams("127.0.0.1", 9559, 50.0, 4.0)
     text = recorder_script(sdk, params)

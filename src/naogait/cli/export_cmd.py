@@ -165,13 +165,13 @@ def _engine_misuse(args: argparse.Namespace) -> None:
 
 
 def _run_engine(args: argparse.Namespace, params: ScriptParams) -> int:
-    """``export --engine``: the checks of :mod:`naogait.export.engine_check`, then the folder."""
+    """``export --engine``: the checks of :mod:`naogait.engine.export_checks`, then the folder."""
     from naogait.cli.engine_args import engine_commands
+    from naogait.engine.export import export_engine
+    from naogait.engine.export_checks import STOP_TIME, assess_engine, export_commands
     from naogait.engine.params import EngineParams, load_engine_params
     from naogait.engine.run import engine_motion
     from naogait.export import safety
-    from naogait.export.bundle import export_engine
-    from naogait.export.engine_check import STOP_TIME, assess_engine, export_commands
 
     engine = load_engine_params(args.engine_config) if args.engine_config else EngineParams()
     commands, duration, goal = engine_commands(args, "export", engine)

@@ -1,5 +1,6 @@
-"""What an export writes, as one unit: the files of the open-loop, the closed-loop or the
-engine export and the manifest that binds them (:mod:`naogait.export.folder`).
+"""What an export writes, as one unit: the files of the open-loop or the closed-loop export
+and the manifest that binds them (:mod:`naogait.export.folder`; the engine's export,
+:mod:`naogait.engine.export`, writes its own through the same folder).
 
 ``export(jt, out, ...)`` is the one way naogait writes an export folder (the CLI and the
 Python API both call it); the checks come first (:mod:`naogait.export.safety`).
@@ -17,13 +18,10 @@ from typing import Any
 
 from naogait.control import core
 from naogait.control.config import ControllerConfig
-from naogait.engine.motion import EngineMotion
 from naogait.errors import ParameterError, expect
 from naogait.export import guard
 from naogait.export.closed_loop import CORE_FILE, closed_loop_script, control_spec
 from naogait.export.closed_loop import script_name as closed_name
-from naogait.export.engine_export import engine_script, engine_spec, engine_walk_json, robot_code
-from naogait.export.engine_export import script_name as engine_script_name
 from naogait.export.folder import write_export
 from naogait.export.limits import guard_limits
 from naogait.export.naoqi import ScriptParams, Sdk, recorder_script, script_name, walk_json
@@ -46,7 +44,7 @@ def export_files(
     expect(params, ScriptParams, "params")
     limits = guard_limits(ctl).as_dict()
     files = {
-        "walk.json": _json(walk_json(jt, forced, limits)),
+        "walk.json": robot_json(walk_json(jt, forced, limits)),
         GUARD_FILE: inspect.getsource(guard),
     }
     if ctl is None:
@@ -54,13 +52,14 @@ def export_files(
         if csv_text is not None:
             files["joints.csv"] = csv_text
     else:
-        files["control.json"] = _json(control_spec(jt, ctl))
+        files["control.json"] = robot_json(control_spec(jt, ctl))
         files[CORE_FILE] = inspect.getsource(core)
         files[closed_name(sdk)] = closed_loop_script(sdk, params)
     return files
 
 
-def _json(data: object) -> str:
+def robot_json(data: object) -> str:
+    """``data`` as JSON for the robot; a non-finite number is refused (nothing written)."""
     try:
         return json.dumps(data, allow_nan=False)
     except ValueError:
@@ -104,38 +103,4 @@ def export(
     return write_export(out, files, manifest)
 
 
-def export_engine(
-    motion: EngineMotion,
-    duration: float,
-    out: Path,
-    sdk: Sdk,
-    params: ScriptParams,
-    forced: list[str] | None = None,
-    info: Mapping[str, Any] | None = None,
-) -> list[Path]:
-    """Write an engine export folder (:mod:`naogait.export.engine_export`): the engine of
-    ``motion`` run for ``duration`` [s] on the robot; the checks come first
-    (:func:`naogait.export.engine_check.assess_engine`)."""
-    expect(motion, EngineMotion, "motion")
-    expect(params, ScriptParams, "params")
-    limits = guard_limits(None).as_dict()
-    files = {
-        "walk.json": _json(engine_walk_json(motion, list(forced or []), limits)),
-        GUARD_FILE: inspect.getsource(guard),
-        "engine.json": _json(engine_spec(motion, duration)),
-        **robot_code(),
-        engine_script_name(sdk): engine_script(sdk, params),
-    }
-    manifest = {
-        "naogait": __version__,
-        "mode": "engine",
-        "sdk": sdk,
-        "duration_s": float(duration),
-        "floor": {"slope_deg": 0.0, "direction_deg": 0.0},
-        "forced": list(forced or []),
-        **dict(info or {}),
-    }
-    return write_export(out, files, manifest)
-
-
-__all__ = ["GUARD_FILE", "export", "export_engine", "export_files", "gait_digest"]
+__all__ = ["GUARD_FILE", "export", "export_files", "gait_digest", "robot_json"]

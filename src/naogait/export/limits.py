@@ -93,7 +93,8 @@ ENGINE_ROBOT_RANGES: Final[dict[str, tuple[float, float]]] = {
 }
 #: A motor of an engine walk may sit at its torque limit in simulation for at most this long
 #: in a row [s] (half of the default step: a servo saturated longer cannot hold its leg
-#: through a support phase); the defaults measure 0.07-0.13 s at 0.1-0.3 m/s.
+#: through a support phase); the engine's unperturbed 8-s walks measure 0.12 s at 0.1 m/s,
+#: 0.21 s at 0.2 m/s.
 SATURATION_MAX: Final = 0.15
 
 

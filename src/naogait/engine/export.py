@@ -24,14 +24,22 @@ and ``naogait_guard.py``:
 from __future__ import annotations
 
 import inspect
+from collections.abc import Mapping
 from dataclasses import asdict
-from typing import Final
+from pathlib import Path
+from typing import Any, Final
 
 from naogait.engine import core, legs, pattern, robot, steps
 from naogait.engine.motion import EngineMotion
+from naogait.errors import expect
+from naogait.export import guard
+from naogait.export.bundle import GUARD_FILE, robot_json
+from naogait.export.folder import write_export
+from naogait.export.limits import guard_limits
 from naogait.export.naoqi import CONNECT, PREFLIGHT, ScriptParams, Sdk, head, standing_angles
 from naogait.gait.floor import Floor
 from naogait.model import constants as c
+from naogait.version import __version__
 
 ENGINE_DIR: Final = "naogait_engine"
 #: The robot code's modules, in the folder ``naogait_engine/``.
@@ -193,6 +201,40 @@ def engine_script(sdk: Sdk, params: ScriptParams) -> str:
     return text
 
 
+def export_engine(
+    motion: EngineMotion,
+    duration: float,
+    out: Path,
+    sdk: Sdk,
+    params: ScriptParams,
+    forced: list[str] | None = None,
+    info: Mapping[str, Any] | None = None,
+) -> list[Path]:
+    """Write an engine export folder (module docstring): the engine of
+    ``motion`` run for ``duration`` [s] on the robot; the checks come first
+    (:func:`naogait.engine.export_checks.assess_engine`)."""
+    expect(motion, EngineMotion, "motion")
+    expect(params, ScriptParams, "params")
+    limits = guard_limits(None).as_dict()
+    files = {
+        "walk.json": robot_json(engine_walk_json(motion, list(forced or []), limits)),
+        GUARD_FILE: inspect.getsource(guard),
+        "engine.json": robot_json(engine_spec(motion, duration)),
+        **robot_code(),
+        script_name(sdk): engine_script(sdk, params),
+    }
+    manifest = {
+        "naogait": __version__,
+        "mode": "engine",
+        "sdk": sdk,
+        "duration_s": float(duration),
+        "floor": {"slope_deg": 0.0, "direction_deg": 0.0},
+        "forced": list(forced or []),
+        **dict(info or {}),
+    }
+    return write_export(out, files, manifest)
+
+
 __all__ = [
     "ENGINE_DIR",
     "MODULES",
@@ -200,6 +242,7 @@ __all__ = [
     "engine_script",
     "engine_spec",
     "engine_walk_json",
+    "export_engine",
     "robot_code",
     "script_name",
 ]
