@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from naogait.cli.common import (
     UsageError,
@@ -16,6 +17,9 @@ from naogait.cli.common import (
     to_json,
 )
 from naogait.report.defaults import DEFAULT_GAITS, DEFAULT_TRIALS
+
+if TYPE_CHECKING:
+    from naogait.report.main_job import EngineEntry
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -34,9 +38,33 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help=f"perturbed trials per gait (default {DEFAULT_TRIALS}; 0: no robustness)",
     )
     p.add_argument("--no-pushes", action="store_true", help="skip the push-limit search")
+    p.add_argument(
+        "--engine",
+        action="store_true",
+        help="add the online walk engine's row (docs/engine.md), walking at --velocity",
+    )
+    p.add_argument(
+        "--velocity",
+        metavar="VX,VY,OMEGA",
+        help="--engine: the command [m/s, m/s, deg/s] (default 0.07,0,0, the thesis gaits' speed)",
+    )
+    p.add_argument(
+        "--engine-config", metavar="TOML", help="--engine: the engine's parameters (docs/engine.md)"
+    )
     p.add_argument("--json", action="store_true", help="print the table as JSON")
     add_force(p)
     add_sim_args(p)
+
+
+def _engine(args: argparse.Namespace) -> EngineEntry | None:
+    """With --engine: its commands, parameters and name; one line for every misuse."""
+    from naogait.cli.engine_args import engine_velocity
+
+    if not args.engine:
+        if args.velocity or args.engine_config:
+            raise UsageError("compare: --velocity and --engine-config go with --engine")
+        return None
+    return engine_velocity(args, "compare")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -44,9 +72,10 @@ def run(args: argparse.Namespace) -> int:
     from naogait.report.main_job import compare, write_comparison
     from naogait.robustness.report import MAX_TRIALS
 
-    folder = output_dir(args.out, args.force, "--out")
     if not 0 <= args.trials <= MAX_TRIALS:
         raise UsageError(f"--trials must be in 0..{MAX_TRIALS} (0: no robustness trials)")
+    engine = _engine(args)
+    folder = output_dir(args.out, args.force, "--out")
     result = compare(
         args.gaits,
         sim_config(args),
@@ -54,6 +83,7 @@ def run(args: argparse.Namespace) -> int:
         args.trials,
         not args.no_pushes,
         progress=lambda msg: print(f"naogait: {msg}", file=sys.stderr),
+        engine=engine,
     )
     write_comparison(result, folder)
     if args.json:

@@ -45,9 +45,6 @@ def engine_setup(
 ) -> tuple[list[Command], EngineParams, str] | None:
     """With --engine: the commands (stand 0.5 s, then the velocity), the parameters and a name
     for the reports; None for a GAIT. One line for every misuse."""
-    from naogait.engine.motion import straight
-    from naogait.engine.params import EngineParams, load_engine_params
-
     if not args.engine:
         if args.velocity or args.engine_config:
             raise UsageError(f"{verb}: --velocity and --engine-config go with --engine")
@@ -56,6 +53,15 @@ def engine_setup(
         return None
     if args.gait:
         raise UsageError(f"{verb}: --engine walks by itself: give a GAIT or --engine, not both")
+    return engine_velocity(args, verb)
+
+
+def engine_velocity(args: argparse.Namespace, verb: str) -> tuple[list[Command], EngineParams, str]:
+    """The engine walking at ``--velocity`` (default :data:`DEFAULT_VELOCITY`) after standing
+    0.5 s, its ``--engine-config`` parameters and a name for the reports."""
+    from naogait.engine.motion import straight
+    from naogait.engine.params import EngineParams, load_engine_params
+
     if getattr(args, "controller", None) or getattr(args, "closed_loop", False):
         raise UsageError(f"{verb}: --engine closes its own loop (no --closed-loop)")
     vx, vy, om = parse_triple(args.velocity or DEFAULT_VELOCITY, "--velocity")

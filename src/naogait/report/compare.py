@@ -87,6 +87,7 @@ def table(runs: list[GaitRun], cfg: SimConfig | None = None) -> list[dict[str, o
             "lateral_deviation_mm": r.lateral_deviation * 1e3,
             "heading_error_deg": float(np.degrees(r.heading_error)),
             "energy_j": e.total_energy,
+            "energy_per_m_j": e.total_energy / r.distance if r.distance > 0.01 else None,
             "charge_a_s": e.total_charge,
             "leg_energy_j": float(e.energy[e.leg_motors].sum()),
             "swing_time_s": float(np.median(s.t_end - s.t_lift)),
@@ -112,7 +113,8 @@ def ordering(rows: list[dict[str, object]], key: str) -> list[str]:
         mean = float(r[f"{key}_R_mm"]) + float(r[f"{key}_L_mm"])  # type: ignore[arg-type]
         return (0.0, mean)
 
-    return [str(r["gait"]) for r in sorted(rows, key=score, reverse=True)]
+    planned = [r for r in rows if r.get("run") != "engine"]  # the engine has no delta_w*
+    return [str(r["gait"]) for r in sorted(planned, key=score, reverse=True)]
 
 
 THESIS_ORDER = ["aldebaran", "double-support", "optimized"]
@@ -150,7 +152,7 @@ def explanation(rows: list[dict[str, object]]) -> str:
     over = [
         f"{r['gait']} ({', '.join(str(x) for x in r['servo_torque_over_limit'])})"  # type: ignore[attr-defined]
         for r in rows
-        if r["servo_torque_over_limit"]
+        if r["servo_torque_over_limit"] and r.get("run") != "engine"
     ]
     if over:
         text.append(
@@ -158,6 +160,14 @@ def explanation(rows: list[dict[str, object]]) -> str:
             + "; ".join(over)
             + ": in simulation these joints saturate and track their targets less well."
         )
+    for r in rows:
+        if r.get("run") == "engine":
+            held = r["servo_torque_over_limit"]
+            text.append(
+                f"{r['gait']} is the online walk engine (docs/engine.md): no plan, so no "
+                "delta_w* of a model ZMP or a planned stance; its row is its simulated 10-s "
+                "walk" + (f", where {'; '.join(str(x) for x in held)}." if held else ".")  # type: ignore[attr-defined]
+            )
     return " ".join(text)
 
 
@@ -167,7 +177,7 @@ CRITERIA = (
     ("delta_w_sim", "delta_w* of the simulated contact ZMP", "min", "mm"),
     ("survival_rate", "survival under perturbations", "max", "%"),
     ("weakest_push", "weakest of the four push limits", "max", "N s"),
-    ("energy_j", "energy", "min", "J"),
+    ("energy_per_m_j", "energy per metre walked", "min", "J/m"),
     ("speed_m_s", "speed", "max", "m/s"),
 )
 
@@ -213,7 +223,11 @@ def energy_explanation(rows: list[dict[str, object]]) -> str:
     "Why the thesis's energy finding is not reproduced")."""
     parts = [
         f"{r['gait']}: {float(r['energy_j']):.1f} J, {float(r['charge_a_s']):.1f} A s "  # type: ignore[arg-type]
-        f"(swing {float(r['swing_time_s']):.2f} s, lift {float(r['W2_dz_f_mm']):.1f} mm)"  # type: ignore[arg-type]
+        + (
+            f"(a 10-s walk, {float(r['swing_time_s']):.2f}-s steps)"  # type: ignore[arg-type]
+            if r.get("run") == "engine"
+            else f"(swing {float(r['swing_time_s']):.2f} s, lift {float(r['W2_dz_f_mm']):.1f} mm)"  # type: ignore[arg-type]
+        )
         for r in rows
     ]
     return (
@@ -244,7 +258,9 @@ def text_table(rows: list[dict[str, object]]) -> str:
         th = r["thesis_F_eR_F_eL_mm"]
         thesis = f"{th[0]:.1f}/{th[1]:.1f}" if isinstance(th, tuple) else "-"
 
-        def pair(key: str, v: dict[str, float] = v) -> str:
+        def pair(key: str, v: dict[str, float] = v, engine: bool = r.get("run") == "engine") -> str:
+            if engine:  # no plan: no delta_w* of its own
+                return f"{'-':>15s}"
             if f"{key}_R_mm" not in v:
                 return f"{'fell':>15s}"
             return f"{v[key + '_R_mm']:7.1f}/{v[key + '_L_mm']:<7.1f}"

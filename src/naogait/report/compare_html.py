@@ -191,6 +191,7 @@ def html_report(
         "lateral_deviation_mm",
         "heading_error_deg",
         "energy_j",
+        "energy_per_m_j",
         "charge_a_s",
         "swing_time_s",
         "double_support_charge_a_s",

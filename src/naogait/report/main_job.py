@@ -6,6 +6,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from naogait.engine.motion import Command
+from naogait.engine.params import EngineParams
 from naogait.files import to_json, write_atomic
 from naogait.pipeline import GaitLike, GaitRun, run_many
 from naogait.report.compare import explanation, table, verdict
@@ -33,9 +35,11 @@ def compare(
     pushes: bool = True,
     seed: int = 0,
     progress: Callable[[str], None] | None = None,
+    engine: EngineEntry | None = None,
 ) -> Comparison:
     """Simulate and compare gaits (thesis chapter 7), with ``trials`` perturbed trials and the
-    push limits of each (``trials = 0``: none)."""
+    push limits of each (``trials = 0``: none); with ``engine`` (its commands, parameters and
+    name) the online walk engine's row after the gaits' (:mod:`naogait.report.engine_row`)."""
     runs = run_many(list(gaits), cfg, threads)
     rows = table(runs, cfg)
     reports: list[RobustnessReport] = []
@@ -44,8 +48,39 @@ def compare(
             rep = robustness(g.prepared, trials, seed, None, cfg, threads, pushes, progress)
             reports.append(rep)
             row |= robustness_columns(rep)
+    if engine is not None:
+        rows.append(_engine_row(engine, cfg, threads, trials, pushes, seed, progress, reports))
     text = " ".join(t for t in (explanation(rows), verdict(rows)) if t)
     return Comparison(runs, rows, text, reports)
+
+
+#: The engine's entry in a comparison: its commands, parameters and name.
+EngineEntry = tuple[Sequence[Command], EngineParams, str]
+
+
+def _engine_row(
+    engine: EngineEntry,
+    cfg: SimConfig | None,
+    threads: int,
+    trials: int,
+    pushes: bool,
+    seed: int,
+    progress: Callable[[str], None] | None,
+    reports: list[RobustnessReport],
+) -> dict[str, object]:
+    """The engine's row (and its robustness report, appended to ``reports``)."""
+    from naogait.engine.evaluate import engine_robustness
+    from naogait.report.engine_row import engine_row
+
+    commands, params, name = engine
+    row = engine_row(commands, name, params, cfg)
+    if trials > 0:
+        rep = engine_robustness(
+            commands, trials, seed, None, params, cfg, threads, pushes, progress, name
+        )
+        reports.append(rep)
+        row |= robustness_columns(rep)
+    return row
 
 
 def robustness_columns(rep: RobustnessReport) -> dict[str, object]:

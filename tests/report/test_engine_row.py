@@ -1,0 +1,53 @@
+"""The engine's row of the comparison: the planned-only columns empty, its walk's figures
+filled from its simulation, in the text table, the HTML page and the verdict; the verb's
+misuse. Tolerances: exact (the row's own figures, recomputed)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from naogait.cli.main import main
+from naogait.engine.motion import straight
+from naogait.engine.params import EngineParams
+from naogait.report.compare import text_table, verdict
+from naogait.report.compare_html import html_report
+from naogait.report.engine_row import PLANNED_ONLY
+from naogait.report.main_job import compare
+
+
+def test_the_engine_row_beside_a_gait() -> None:
+    c = compare(["aldebaran"], trials=0, engine=(straight(0.07), EngineParams(), "engine 0.07"))
+    gait, eng = c.rows
+    assert eng["run"] == "engine" and eng["gait"] == "engine 0.07" and gait["run"] == "open loop"
+    assert all(eng[k] is None for k in PLANNED_ONLY)
+    assert all(eng[f"delta_w_{k}_R_mm"] is None for k in ("model", "sim", "fsr", "naoqisim"))
+    assert set(gait) <= set(eng) | {"delta_k_sim_mm"}  # every column of a gait is in the row
+    assert not eng["fell"] and eng["distance_m"] > 0.1  # type: ignore[operator]
+    assert eng["speed_m_s"] == pytest.approx(eng["distance_m"] / 10.5)  # type: ignore[operator]
+    assert eng["energy_per_m_j"] == pytest.approx(eng["energy_j"] / eng["distance_m"])  # type: ignore[operator]
+    line = text_table(c.rows).splitlines()[-1]
+    assert line.startswith("engine 0.07") and line.split()[2] == "-"
+    assert "energy per metre walked" in verdict(c.rows)
+    assert "online walk engine" in c.explanation
+    page = html_report(c.runs, c.rows, c.robustness)
+    assert "engine 0.07" in page and "online engine" in page
+    assert math.isfinite(float(eng["charge_a_s"]))  # type: ignore[arg-type]
+
+
+def test_compare_engine_misuse_is_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = ["--out", str(tmp_path / "r"), "--trials", "0"]
+    for args, needle in (
+        (["compare", "aldebaran", "--velocity", "0.1,0,0", *out], "go with --engine"),
+        (["compare", "aldebaran", "--engine", "--velocity", "0,0,0", *out], "does not walk"),
+        (["compare", "aldebaran", "--engine", "--closed-loop", *out], "closes its own loop"),
+    ):
+        capsys.readouterr()
+        assert main(args) == 2
+        err = capsys.readouterr().err
+        assert needle in err and err.count("\n") == 1, err
+    assert not (tmp_path / "r").exists()
