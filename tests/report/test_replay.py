@@ -96,3 +96,29 @@ def test_cli_replay_and_bad_paths(capsys: pytest.CaptureFixture[str], tmp_path: 
         assert main(["simulate", "elementary", "--replay", str(bad)]) == 2
         err = capsys.readouterr().err.strip()
         assert why in err and len(err.splitlines()) == 1
+
+
+def test_an_engine_walk_replays_with_its_footprints_taken_and_first_planned(
+    tmp_path: Path,
+) -> None:
+    """Frames at 50 Hz of the engine's simulated walk; its footprints are the steps it took,
+    at its support exchanges; the planned ones are its core's walked alone (no feedback),
+    which for a forward command are the nominal strides (exact)."""
+    from naogait.engine.motion import straight
+    from naogait.engine.run import run_engine
+    from naogait.report.replay import engine_replay_data
+
+    r = run_engine(straight(0.1), 3.0, record=True)
+    d = engine_replay_data(r, "engine")
+    e = r.motion.engines[0]
+    assert d["frames"] == 151 and d["ghost"] is None and not d["fell"]
+    assert [p["t"] for p in d["footprints"]] == [round(t, 3) for t in e.exchanges]
+    planned = d["planned_footprints"]
+    assert len(e.steps) >= 6 and len(planned) >= 6  # measured 10 taken (catching), 7 planned
+    assert planned[0]["t"] == pytest.approx(0.5 + 0.4 + 0.28)  # stand, weight shift, a step
+    ahead = [p["pos"][0] for p in planned if p["side"] == "left"]
+    strides = np.diff(ahead)  # each stride: 2 steps of 0.1 m/s x 0.28 s
+    assert np.abs(strides - 2 * 0.1 * 0.28).max() < 1e-6
+    assert main(["walk", "--engine", "--velocity", "0.1,0,0", "--duration", "1",
+                 "--replay", str(tmp_path / "e.html")]) == 0  # fmt: skip
+    assert "planned_footprints" in (tmp_path / "e.html").read_text()

@@ -196,7 +196,7 @@ def _run_engine(args: argparse.Namespace) -> int:
 
     from naogait.cli.engine_args import engine_commands
     from naogait.engine.params import EngineParams, load_engine_params
-    from naogait.engine.run import engine_walk
+    from naogait.engine.run import run_engine
 
     if not args.engine:
         raise UsageError("walk: --commands and --engine-config go with --engine")
@@ -208,7 +208,15 @@ def _run_engine(args: argparse.Namespace) -> int:
     commands, duration, goal = engine_commands(args, "walk", params)
     cfg = sim_config(args)
     out = output_dir(args.out, args.force, "--out") if args.out else None
-    (w,) = engine_walk(commands, duration, params, cfg, goal=goal)
+    replay = check_replay_path(args.replay, args.force) if args.replay else None
+    r = run_engine(commands, duration, params, cfg, goal=goal, record=replay is not None)
+    w = r.walk(0, cfg)
+    if replay is not None:
+        from naogait.report.replay import engine_replay_data
+        from naogait.report.replay_html import replay_page
+
+        page = replay_page([engine_replay_data(r, "engine walk", cfg)], "naogait engine replay")
+        print(f"wrote {write_atomic(replay, page)}", file=sys.stderr if args.json else sys.stdout)
     info = w.summary()
     if goal is not None:
         info["goal"] = {"x_m": goal[0], "y_m": goal[1], "yaw_deg": math.degrees(goal[2])}

@@ -15,10 +15,12 @@ from naogait.engine.motion import Command, EngineMotion
 from naogait.engine.params import EngineParams
 from naogait.errors import ParameterError
 from naogait.files import read_toml, strict_keys
+from naogait.model import constants as c
 from naogait.robustness.trials import fall_cause
 from naogait.sim.config import SimConfig
 from naogait.sim.falls import fallen
 from naogait.sim.model import SimModel, sim_model
+from naogait.sim.result import SimResult
 from naogait.sim.simulator import Run, Simulator
 from naogait.spatial import quat_to_matrix, yaw
 
@@ -86,6 +88,21 @@ class EngineRun:
     def walk(self, i: int, cfg: SimConfig, window: float = 2.0) -> EngineWalk:
         """World ``i``'s :class:`EngineWalk` (``cfg``: the run's settings)."""
         return _walk(self.run, i, self.sim, cfg, self.state0, self.motion, window)
+
+    def result(self, cfg: SimConfig, i: int = 0) -> SimResult:
+        """World ``i``'s walk as a :class:`~naogait.sim.result.SimResult` (its contact ZMP,
+        FSRs, energy: what the replay shows), the engine's targets as its joint trajectory
+        (the run must have been recorded: ``run_engine(..., record=True)``)."""
+        from naogait.kinematics.joints import joints_from_angles
+        from naogait.sim.result import build_result
+
+        if not self.motion.log_q:
+            raise ParameterError("result", "run", "needs a recorded run (record=True)")
+        q = np.array([self.motion.q0, *(x[i] for x in self.motion.log_q)])
+        jt = joints_from_angles(np.arange(len(q)) * 0.01, q)
+        states, sensors = self.run.world(i)
+        ff = np.zeros((len(states), len(c.MOTOR_NAMES)))
+        return build_result(jt, self.sim, cfg, states, sensors, self.run.n_settle, self.state0, ff)
 
 
 def engine_motion(

@@ -20,6 +20,7 @@ import mujoco
 import numpy as np
 from scipy.spatial import ConvexHull
 
+from naogait.engine.run import EngineRun
 from naogait.model import constants as c
 from naogait.model.inertial import TOTAL_MASS
 from naogait.model.sole import Sole
@@ -27,6 +28,7 @@ from naogait.model.sole import sole as sole_of
 from naogait.pipeline import GaitRun
 from naogait.sim.config import SimConfig
 from naogait.sim.controls import floor_quat, playback_model
+from naogait.sim.result import SimResult
 from naogait.spatial import matrix_to_quat, quat_to_matrix
 
 DEFAULT_FPS: Final = 50.0
@@ -88,10 +90,9 @@ def _poses(sim: Any, bodies: list[int], q: np.ndarray, T_world_torso: np.ndarray
     return out
 
 
-def _support(run: GaitRun, idx: np.ndarray, sole: Sole) -> tuple[np.ndarray, np.ndarray]:
+def _support(r: SimResult, idx: np.ndarray, sole: Sole) -> tuple[np.ndarray, np.ndarray]:
     """Support polygons (F, P, 2) [m] (the hull of the loaded soles' contact points, P of
     them at most) and their vertex counts (F,)."""
-    r = run.sim
     corners = []
     m = len(sole.contacts)
     for f, side in enumerate(SIDES):
@@ -117,9 +118,8 @@ def _nearest(ts: np.ndarray, t: np.ndarray) -> np.ndarray:
     return np.where(t - ts[k - 1] <= ts[k] - t, k - 1, k)
 
 
-def _fall_direction(run: GaitRun) -> str:
+def _fall_direction(r: SimResult) -> str:
     """Which way the torso tipped at the fall, relative to its heading."""
-    r = run.sim
     k = int(_nearest(r.t, np.array([r.t_fall]))[0])
     R = quat_to_matrix(r.torso_quat[k][None])[0]
     up = R[:2, 2]  # the torso's z axis, horizontal part: where the head went
@@ -136,49 +136,64 @@ def replay_data(run: GaitRun, fps: float = DEFAULT_FPS, cfg: SimConfig | None = 
 
     expect(run, GaitRun, "run")
     cfg = cfg or SimConfig()
-    r = run.sim
     jt = run.joints
     sim = playback_model(jt, cfg)
-    bodies, geoms = _geoms(sim.mj)
-    t = np.arange(0.0, float(r.t[-1]) + 1e-9, 1.0 / fps)
-    idx = _nearest(r.t, t)
-    T = np.tile(np.eye(4), (len(t), 1, 1))
-    T[:, :3, :3] = quat_to_matrix(r.torso_quat[idx])
-    T[:, :3, 3] = r.torso_pos[idx]
-    sim_poses = _poses(sim, bodies, r.q[idx], T)
+    t = np.arange(0.0, float(run.sim.t[-1]) + 1e-9, 1.0 / fps)
+    bodies, _ = _geoms(sim.mj)
     ghost = None
     if jt.T_world_torso is not None:
         kp = _nearest(jt.t, t)
         ghost = _b64(_poses(sim, bodies, jt.q[kp], jt.T_world_torso[kp]))
     Rf = quat_to_matrix(np.asarray(floor_quat(jt))[None])[0]
+    prints = [
+        _print(p.side, Rf @ np.array([p.x, p.y, 0.0]), p.yaw, p.t) for p in run.traj.footprints
+    ]
+    out = _walk_data(run.sim, sim, fps, cfg, floor_quat(jt), prints)
+    return {"name": run.name, "description": run.description, "ghost": ghost, **out}
+
+
+def _print(side: str, pos: np.ndarray, yaw: float, t: float) -> dict[str, object]:
+    return {
+        "side": side,
+        "pos": [round(float(v), 5) for v in pos],
+        "yaw": round(float(yaw), 5),
+        "t": round(float(t), 3),
+    }
+
+
+def _walk_data(
+    r: SimResult,
+    sim: Any,
+    fps: float,
+    cfg: SimConfig,
+    fq: Any,
+    prints: list[dict[str, object]],
+) -> dict[str, object]:
+    """The replay's frames at ``fps`` of the simulated walk ``r`` on the model ``sim``."""
+    t = np.arange(0.0, float(r.t[-1]) + 1e-9, 1.0 / fps)
+    bodies, geoms = _geoms(sim.mj)
+    idx = _nearest(r.t, t)
+    T = np.tile(np.eye(4), (len(t), 1, 1))
+    T[:, :3, :3] = quat_to_matrix(r.torso_quat[idx])
+    T[:, :3, 3] = r.torso_pos[idx]
+    sim_poses = _poses(sim, bodies, r.q[idx], T)
+    Rf = quat_to_matrix(np.asarray(fq)[None])[0]
     zmp = np.c_[r.zmp_contact[idx], np.zeros(len(t))] @ Rf.T
     sole = sole_of(cfg.sole)
-    poly, count = _support(run, idx, sole)
+    poly, count = _support(r, idx, sole)
     fsr_pos = []
     for f, side in enumerate(SIDES):
         R = quat_to_matrix(r.sole_quat[idx, f])
         local = np.c_[c.fsr_positions(side), np.zeros(4)]
         fsr_pos.append(r.sole_pos[idx, f, None, :] + np.einsum("nij,kj->nki", R, local))
-    prints = [
-        {
-            "side": p.side,
-            "pos": [round(float(v), 5) for v in Rf @ np.array([p.x, p.y, 0.0])],
-            "yaw": round(float(p.yaw), 5),
-            "t": round(float(p.t), 3),
-        }
-        for p in run.traj.footprints
-    ]
-    fell_text = f"fell at t = {r.t_fall:.2f} s, {_fall_direction(run)}" if r.fell else ""
+    fell_text = f"fell at t = {r.t_fall:.2f} s, {_fall_direction(r)}" if r.fell else ""
     return {
-        "name": run.name,
-        "description": run.description,
         "fps": fps,
         "frames": len(t),
         "duration": float(t[-1]),
         "bodies": len(bodies),
         "geoms": geoms,
         "sim": _b64(sim_poses),
-        "ghost": ghost,
         "zmp": _b64(zmp),
         "support": _b64(poly),
         "support_count": [int(x) for x in count],
@@ -189,11 +204,81 @@ def replay_data(run: GaitRun, fps: float = DEFAULT_FPS, cfg: SimConfig | None = 
         "sole_outline": {s: sole.polygon(s).ravel().tolist() for s in SIDES},
         "sole": sole.name,
         "support_max": 2 * len(sole.contacts),
-        "floor_quat": [float(x) for x in floor_quat(jt)],
+        "floor_quat": [float(x) for x in fq],
         "fell": bool(r.fell),
         "t_fall": float(r.t_fall) if r.fell else None,
         "fell_text": fell_text,
     }
 
 
-__all__ = ["DEFAULT_FPS", "replay_data"]
+def engine_replay_data(
+    r: EngineRun, name: str, cfg: SimConfig | None = None, fps: float = DEFAULT_FPS
+) -> dict:  # type: ignore[type-arg]
+    """The replay of a recorded engine walk (world 0): the robot, its contact ZMP, support
+    and FSRs as for a gait; the footprints it took (solid once landed), and the ones its
+    commands first asked for (``planned_footprints``: the command's nominal steps from the same
+    start, one every ``step_time``: where the feet would have gone on a robot that followed
+    its plan)."""
+    cfg = cfg or SimConfig()
+    res = r.result(cfg)
+    x0, y0 = float(r.state0[1]), float(r.state0[2])
+    e = r.motion.engines[0]
+    taken = [
+        _print(side, np.array([x0 + x, y0 + y, 0.0]), yaw, te)
+        for (side, x, y, yaw), te in zip(e.steps, e.exchanges, strict=True)
+    ]
+    planned = [
+        _print(side, np.array([x0 + x, y0 + y, 0.0]), yaw, te)
+        for (side, x, y, yaw), te in _planned_steps(r, float(res.t[-1]))
+    ]
+    out = _walk_data(res, r.sim, fps, cfg, (1.0, 0.0, 0.0, 0.0), taken)
+    return {
+        "name": name,
+        "description": "the online walk engine (docs/engine.md): footprints taken, and "
+        "(grey) the ones its commands first asked for",
+        "ghost": None,
+        "planned_footprints": planned,
+        **out,
+    }
+
+
+Step = tuple[tuple[str, float, float, float], float]
+
+
+def _planned_steps(r: EngineRun, duration: float) -> list[Step]:
+    """The footsteps the run's commands ask for (:func:`naogait.engine.steps.nominal_step`
+    from the start's soles, one every ``step_time`` from the end of the weight shift, the
+    command clipped as the engine clips it; none for a walk to a goal pose), over
+    ``duration`` [s]."""
+    from naogait.engine.robot import Commands
+    from naogait.engine.steps import nominal_step
+
+    m = r.motion
+    if m.goal is not None:
+        return []
+    e = m._robot().engine
+    p, sched = e.p, Commands(m.commands)
+    feet: dict[str, list[float]] = {side: list(e.feet[side]) for side in SIDES}
+    out: list[Step] = []
+    swing, t_next, closing = "", 0.0, False
+    for k in range(round(duration / 0.01) + 1):
+        t = k * 0.01
+        sched.apply([e], t)
+        moving = any(abs(v) > 1e-6 for v in e.cmd)
+        if not swing:
+            if moving:
+                swing = "left" if e.cmd[1] > 0 or (e.cmd[1] == 0 and e.cmd[2] >= 0) else "right"
+                t_next = t + p["start_time"] + p["step_time"]
+            continue
+        if t < t_next - 1e-9 or closing:
+            continue
+        stance = "right" if swing == "left" else "left"
+        feet[swing] = nominal_step(swing, feet[stance], e.cmd, p["step_time"], p["width"], e.lim)
+        x, y, yaw = feet[swing]
+        out.append(((swing, x, y, yaw), t))
+        closing = not moving  # a zero command: one step closes the feet
+        swing, t_next = stance, t_next + p["step_time"]
+    return out
+
+
+__all__ = ["DEFAULT_FPS", "engine_replay_data", "replay_data"]

@@ -97,20 +97,23 @@ function build(walk) {
   grid.rotateX(Math.PI / 2);
   floor.add(grid);
   group.add(floor);
-  const prints = walk.footprints.map((p) => {
+  const sole = (p, color, z) => {
     const outline = walk.sole_outline[p.side];
     const pts = new Float32Array((outline.length / 2) * 3);
     for (let i = 0; i < outline.length / 2; i++) {
       pts[3 * i] = outline[2 * i];
       pts[3 * i + 1] = outline[2 * i + 1];
-      pts[3 * i + 2] = 0.001;
+      pts[3 * i + 2] = z;
     }
-    const l = line(pts, SIDE[p.side], true);
+    const l = line(pts, color, true);
     l.position.set(p.pos[0], p.pos[1], p.pos[2]);
     l.quaternion.copy(floor.quaternion).multiply(new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(0, 0, 1), p.yaw));
     group.add(l);
-    return { line: l, t: p.t };
-  });
+    return l;
+  };
+  const prints = walk.footprints.map((p) => ({ line: sole(p, SIDE[p.side], 0.001), t: p.t }));
+  // an engine walk: the footprints its commands first asked for, in grey
+  for (const p of walk.planned_footprints || []) sole(p, 0x9ca3af, 0.0005);
   const sim = robot(walk, ROBOT);
   group.add(sim.group);
   const ghostPoses = walk.ghost ? floats(walk.ghost) : null;

@@ -56,7 +56,8 @@ def replay_section(walks: list[dict[str, Any]]) -> str:
 <canvas style="width:100%;height:560px;display:block;border:1px solid #ccd"></canvas>
 <p style="font:12px sans-serif;color:#555">Drag to orbit, wheel to zoom, right-drag to pan.
 Orange: the simulated robot; blue ghost: the planned motion; outlines: the planned
-footprints (blue left, red right), faint until the foot lands there; green: the contact ZMP's trail;
+footprints (blue left, red right), faint until the foot lands there (an engine walk: the
+footprints it took; grey: the ones its commands first asked for); green: the contact ZMP's trail;
 violet: the support polygon; yellow bars: the 8 FSR readings (full height
 {walks[0]["fsr_max"]:.0f} N).</p>
 </section>
