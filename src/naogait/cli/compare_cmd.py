@@ -16,6 +16,7 @@ from naogait.cli.common import (
     sim_config,
     to_json,
 )
+from naogait.cli.engine_args import DEFAULT_VELOCITY, add_engine_flags
 from naogait.report.defaults import DEFAULT_GAITS, DEFAULT_TRIALS
 
 if TYPE_CHECKING:
@@ -38,18 +39,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help=f"perturbed trials per gait (default {DEFAULT_TRIALS}; 0: no robustness)",
     )
     p.add_argument("--no-pushes", action="store_true", help="skip the push-limit search")
-    p.add_argument(
-        "--engine",
-        action="store_true",
-        help="add the online walk engine's row (docs/engine.md), walking at --velocity",
-    )
-    p.add_argument(
-        "--velocity",
-        metavar="VX,VY,OMEGA",
-        help="--engine: the command [m/s, m/s, deg/s] (default 0.07,0,0, the thesis gaits' speed)",
-    )
-    p.add_argument(
-        "--engine-config", metavar="TOML", help="--engine: the engine's parameters (docs/engine.md)"
+    add_engine_flags(
+        p,
+        "add the online walk engine's row (docs/engine.md), walking at --velocity",
+        f"--engine: the command [m/s, m/s, deg/s] (default {DEFAULT_VELOCITY}, the thesis "
+        "gaits' speed)",
     )
     p.add_argument("--json", action="store_true", help="print the table as JSON")
     add_force(p)

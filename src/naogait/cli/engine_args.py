@@ -22,21 +22,22 @@ Walk = tuple["list[Command]", float, "tuple[float, float, float] | None"]
 DEFAULT_VELOCITY = "0.07,0,0"
 
 
+def add_engine_flags(p: argparse.ArgumentParser, engine_help: str, velocity_help: str) -> None:
+    """--engine, --velocity, --engine-config (the flags every engine verb has)."""
+    p.add_argument("--engine", action="store_true", help=engine_help)
+    p.add_argument("--velocity", metavar="VX,VY,OMEGA", help=velocity_help)
+    p.add_argument(
+        "--engine-config", metavar="TOML", help="--engine: the engine's parameters (docs/engine.md)"
+    )
+
+
 def add_engine_args(p: argparse.ArgumentParser, gait_help: str) -> None:
     """GAIT (optional with --engine), --engine, --velocity, --engine-config."""
     p.add_argument("gait", nargs="?", help=gait_help)
-    p.add_argument(
-        "--engine",
-        action="store_true",
-        help="measure the online walk engine (docs/engine.md) instead of a GAIT",
-    )
-    p.add_argument(
-        "--velocity",
-        metavar="VX,VY,OMEGA",
-        help=f"--engine: the command [m/s, m/s, deg/s] (default {DEFAULT_VELOCITY})",
-    )
-    p.add_argument(
-        "--engine-config", metavar="TOML", help="--engine: the engine's parameters (docs/engine.md)"
+    add_engine_flags(
+        p,
+        "measure the online walk engine (docs/engine.md) instead of a GAIT",
+        f"--engine: the command [m/s, m/s, deg/s] (default {DEFAULT_VELOCITY})",
     )
 
 

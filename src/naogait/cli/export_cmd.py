@@ -20,6 +20,7 @@ from naogait.cli.common import (
     parse_slope,
     sim_config,
 )
+from naogait.cli.engine_args import add_engine_flags
 from naogait.export.script_params import SDKS, ScriptParams
 
 if TYPE_CHECKING:
@@ -33,14 +34,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "gait", nargs="?", help="preset or a .toml gait or plan file (or --engine instead)"
     )
     p.add_argument("--naoqi", metavar="DIR", required=True, help="output directory")
-    p.add_argument(
-        "--engine",
-        action="store_true",
-        help="export the online walk engine (runs on the robot every 10 ms; docs/engine.md) "
+    add_engine_flags(
+        p,
+        "export the online walk engine (runs on the robot every 10 ms; docs/engine.md) "
         "instead of a GAIT, with --velocity and --duration, --commands or --to",
-    )
-    p.add_argument(
-        "--velocity", metavar="VX,VY,OMEGA", help="--engine: the command [m/s, m/s, deg/s]"
+        "--engine: the command [m/s, m/s, deg/s]",
     )
     p.add_argument("--duration", type=finite_float, metavar="S", help="--engine: walk time [s]")
     p.add_argument(
@@ -50,9 +48,6 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--to", metavar="X,Y,YAW_DEG", help="--engine: walk to this pose [m, m, deg] and stop"
-    )
-    p.add_argument(
-        "--engine-config", metavar="TOML", help="--engine: the engine's parameters (docs/engine.md)"
     )
     p.add_argument(
         "--sdk",

@@ -36,7 +36,7 @@ from naogait.export import guard
 from naogait.export.bundle import GUARD_FILE, robot_json
 from naogait.export.folder import write_export
 from naogait.export.limits import guard_limits
-from naogait.export.naoqi import CONNECT, PREFLIGHT, ScriptParams, Sdk, head, standing_angles
+from naogait.export.naoqi import ScriptParams, Sdk, head, loop_main, standing_angles
 from naogait.gait.floor import Floor
 from naogait.model import constants as c
 from naogait.version import __version__
@@ -145,50 +145,6 @@ def run(walk, spec, memory, motion, limits, log):
     if walker.mode != "stand":
         raise guard.Abort("the engine had not stopped at the end (mode %s)" % walker.mode)
 
-
-def main():
-    global engine, core
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--ip", default=DEFAULT_IP)
-    parser.add_argument("--port", type=int, default=DEFAULT_PORT)
-    parser.add_argument("--log", default="engine_log.csv")
-    args = parser.parse_args()
-    if args.ip not in ("127.0.0.1", "localhost", "::1"):
-        print("naogait: refused: the 10-ms loop runs on the robot: copy this folder to it "
-              "and run the script there (--ip 127.0.0.1); docs/export.md", file=sys.stderr)
-        return 2
-    try:
-        guard.verify_manifest(here, SCRIPT)
-        walk, spec = load("walk.json"), load("engine.json")
-        from naogait_engine import core
-        from naogait_engine import robot as engine
-    except guard.Refusal as exc:
-        print("naogait: refused: %s" % exc, file=sys.stderr)
-        return 2
-    limits = walk["guard"]
-{connect}
-    log, saved, moved, code = [], None, False, 0
-    try:
-{preflight}
-        run(walk, spec, memory, motion, limits, log)
-    except guard.Refusal as exc:
-        print("naogait: refused: %s" % exc, file=sys.stderr)
-        code = 2
-    except guard.Abort as exc:
-        print("naogait: walk aborted: %s" % exc, file=sys.stderr)
-        code = 3
-    finally:
-        if moved:
-            motion.rest()
-        guard.restore(life, motion, saved)
-        header = ["time"] + ["s%d" % k for k in range(24)] + list(walk["names"])
-        guard.write_csv(args.log, header, log)
-        print("logged %d ticks to %s" % (len(log), args.log))
-    return code
-
-
-if __name__ == "__main__":
-    sys.exit(main())
 """
 
 
@@ -196,7 +152,15 @@ def engine_script(sdk: Sdk, params: ScriptParams) -> str:
     """The engine script for ``sdk`` (Python 2.7 for "naoqi", Python 3 for "qi")."""
     name = script_name(sdk)
     doc = "Walk a Nao with naogait's online walk engine, one tick every 10 ms."
-    text = head(sdk, name, doc, params) + _BODY.format(connect=CONNECT[sdk], preflight=PREFLIGHT)
+    load = """        walk, spec = load("walk.json"), load("engine.json")
+        from naogait_engine import core
+        from naogait_engine import robot as engine"""
+    header = '["time"] + ["s%d" % k for k in range(24)] + list(walk["names"])'
+    text = (
+        head(sdk, name, doc, params)
+        + _BODY
+        + loop_main(sdk, "engine, core", load, "engine_log.csv", header)
+    )
     compile(text, name, "exec")  # a syntax error here is a naogait bug
     return text
 

@@ -24,7 +24,7 @@ from typing import Final
 from naogait.control.config import ControllerConfig
 from naogait.control.references import references
 from naogait.errors import ParameterError
-from naogait.export.naoqi import CONNECT, PREFLIGHT, ScriptParams, Sdk, head
+from naogait.export.naoqi import ScriptParams, Sdk, head, loop_main
 from naogait.kinematics.joints import JointTrajectory
 from naogait.model import constants as c
 
@@ -104,49 +104,6 @@ def run(walk, spec, memory, motion, limits, log):
         log.append([k * control.CYCLE, clock] + reading + corr)
         k += 1
 
-
-def main():
-    global control
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--ip", default=DEFAULT_IP)
-    parser.add_argument("--port", type=int, default=DEFAULT_PORT)
-    parser.add_argument("--log", default="closed_loop_log.csv")
-    args = parser.parse_args()
-    if args.ip not in ("127.0.0.1", "localhost", "::1"):
-        print("naogait: refused: the 10-ms loop runs on the robot: copy this folder to it "
-              "and run the script there (--ip 127.0.0.1); docs/export.md", file=sys.stderr)
-        return 2
-    try:
-        guard.verify_manifest(here, SCRIPT)
-        walk, spec = load("walk.json"), load("control.json")
-        import naogait_control as control
-    except guard.Refusal as exc:
-        print("naogait: refused: %s" % exc, file=sys.stderr)
-        return 2
-    limits = walk["guard"]
-{connect}
-    log, saved, moved, code = [], None, False, 0
-    try:
-{preflight}
-        run(walk, spec, memory, motion, limits, log)
-    except guard.Refusal as exc:
-        print("naogait: refused: %s" % exc, file=sys.stderr)
-        code = 2
-    except guard.Abort as exc:
-        print("naogait: walk aborted: %s" % exc, file=sys.stderr)
-        code = 3
-    finally:
-        if moved:
-            motion.rest()
-        guard.restore(life, motion, saved)
-        header = ["time", "clock"] + ["s%d" % k for k in range(12)] + list(control.LEG_JOINTS)
-        guard.write_csv(args.log, header, log)
-        print("logged %d ticks to %s" % (len(log), args.log))
-    return code
-
-
-if __name__ == "__main__":
-    sys.exit(main())
 '''
 
 
@@ -176,7 +133,14 @@ def closed_loop_script(sdk: Sdk, params: ScriptParams) -> str:
     """The closed-loop script for ``sdk`` (Python 2.7 for "naoqi", Python 3 for "qi")."""
     name = script_name(sdk)
     doc = "Play a naogait walk on a Nao with naogait's balance controller every 10 ms."
-    text = head(sdk, name, doc, params) + _BODY.format(connect=CONNECT[sdk], preflight=PREFLIGHT)
+    load = """        walk, spec = load("walk.json"), load("control.json")
+        import naogait_control as control"""
+    header = '["time", "clock"] + ["s%d" % k for k in range(12)] + list(control.LEG_JOINTS)'
+    text = (
+        head(sdk, name, doc, params)
+        + _BODY
+        + loop_main(sdk, "control", load, "closed_loop_log.csv", header)
+    )
     compile(text, name, "exec")  # a syntax error here is a naogait bug
     return text
 

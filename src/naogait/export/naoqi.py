@@ -131,6 +131,66 @@ PREFLIGHT: Final = """        guard.preflight(memory, posture, limits)
         first = [[a] for a in walk["initialPosture"]]
         motion.angleInterpolation(names, first, [[TRANSITION]] * len(names), True)"""
 
+#: The ``main`` of a script whose 10-ms loop runs on the robot (the closed-loop and the engine
+#: scripts): refuse another address, verify the manifest, load the files and import the robot
+#: code ({load}, the global names it binds: {names}), the preflight, ``run(walk, spec, memory,
+#: motion, limits, log)``, and on any exit rest, restore and write the log ({log}: its default
+#: file, {header}: the header's expression).
+LOOP_MAIN: Final = """
+
+def main():
+    global {names}
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--ip", default=DEFAULT_IP)
+    parser.add_argument("--port", type=int, default=DEFAULT_PORT)
+    parser.add_argument("--log", default={log})
+    args = parser.parse_args()
+    if args.ip not in ("127.0.0.1", "localhost", "::1"):
+        print("naogait: refused: the 10-ms loop runs on the robot: copy this folder to it "
+              "and run the script there (--ip 127.0.0.1); docs/export.md", file=sys.stderr)
+        return 2
+    try:
+        guard.verify_manifest(here, SCRIPT)
+{load}
+    except guard.Refusal as exc:
+        print("naogait: refused: %s" % exc, file=sys.stderr)
+        return 2
+    limits = walk["guard"]
+{connect}
+    log, saved, moved, code = [], None, False, 0
+    try:
+{preflight}
+        run(walk, spec, memory, motion, limits, log)
+    except guard.Refusal as exc:
+        print("naogait: refused: %s" % exc, file=sys.stderr)
+        code = 2
+    except guard.Abort as exc:
+        print("naogait: walk aborted: %s" % exc, file=sys.stderr)
+        code = 3
+    finally:
+        if moved:
+            motion.rest()
+        guard.restore(life, motion, saved)
+        header = {header}
+        guard.write_csv(args.log, header, log)
+        print("logged %d ticks to %s" % (len(log), args.log))
+    return code
+
+
+if __name__ == "__main__":
+    sys.exit(main())
+"""
+
+
+def loop_main(sdk: Sdk, names: str, load: str, log: str, header: str) -> str:
+    """:data:`LOOP_MAIN` for ``sdk``: ``load`` (lines of the ``try`` block, indented 8),
+    the ``global`` ``names``, the default ``log`` file, the ``header`` expression."""
+    return LOOP_MAIN.format(
+        names=names, load=load, log=repr(log), header=header, connect=CONNECT[sdk],
+        preflight=PREFLIGHT,
+    )  # fmt: skip
+
+
 #: The script's common head: imports, the guard, the typed-confirmation prompt.
 HEAD: Final = '''# -*- coding: utf-8 -*-
 """{doc}
@@ -280,12 +340,14 @@ def recorder_script(sdk: Sdk, params: ScriptParams) -> str:
 __all__ = [
     "CONNECT",
     "HEAD",
+    "LOOP_MAIN",
     "PREFLIGHT",
     "RECORDED_KEYS",
     "SDKS",
     "ScriptParams",
     "Sdk",
     "head",
+    "loop_main",
     "read_walk_json",
     "recorder_script",
     "script_name",
