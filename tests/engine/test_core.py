@@ -57,7 +57,7 @@ def test_forward_walking_is_periodic_at_the_commanded_speed() -> None:
     assert all(a != b for a, b in pairwise(sides))  # left, right, ...
 
 
-@pytest.mark.parametrize(("vy", "turn_deg"), [(0.1, 0.0), (-0.11, 0.0), (0.0, 30.0), (0.0, -45.0)])
+@pytest.mark.parametrize(("vy", "turn_deg"), [(0.08, 0.0), (-0.07, 0.0), (0.0, 30.0), (0.0, -45.0)])
 def test_sideways_and_turning_strides_follow_the_command(vy: float, turn_deg: float) -> None:
     """Sideways, one step opens the stance and the next closes it to the narrowest allowed;
     turning, the sole on the turn's side turns and the other one follows (1e-6 m, 1e-9 rad)."""
@@ -100,10 +100,12 @@ def test_commands_are_clipped_with_a_warning() -> None:
     e = _engine()
     assert e.command(0.1, 0.0, 0.0) == []
     warn = e.command(5.0, float("nan"), -9.0)
-    assert e.cmd == pytest.approx([0.3 / math.sqrt(2), 0.0, -1.0 / math.sqrt(2)], abs=1e-12)
+    turn_max = min(e.p["max_turn"], LIMITS["turn"] / e.p["step_time"])  # the step's turn limit
+    assert e.cmd == pytest.approx([0.3 / math.sqrt(2), 0.0, -turn_max / math.sqrt(2)], abs=1e-12)
     assert len(warn) == 4 and "not a number" in warn[1] and "scaled down" in warn[3]
-    # sideways, a stride opens to 0.155 m and closes to 0.088 m: 0.1196 m/s at 0.28-s steps
-    assert len(e.command(0.0, 0.12, 0.0)) == 1 and e.cmd[1] == pytest.approx(0.067 / 0.56)
+    # sideways, a stride opens to 0.155 m and closes to 0.088 m: 0.067 m per two steps
+    T = e.p["step_time"]
+    assert len(e.command(0.0, 0.12, 0.0)) == 1 and e.cmd[1] == pytest.approx(0.067 / (2 * T))
 
 
 def test_a_pushed_capture_point_moves_the_next_step() -> None:

@@ -57,12 +57,12 @@ def test_engine_options_fail_in_one_line(
 
 @pytest.mark.slow
 def test_walk_to_a_pose(capsys: pytest.CaptureFixture[str]) -> None:
-    """walk --engine --to: it gets there (10 cm: the engine's odometry is its own footsteps,
-    not the floor; measured 6 cm ahead and 6 cm aside, docs/engine.md) and stops."""
+    """walk --engine --to: it gets there (5 cm: the engine's odometry is its own footsteps,
+    not the floor; measured 2 cm off, docs/engine.md) and stops."""
     assert main(["walk", "--engine", "--to", "0.3,0,0", "--json"]) == 0
     w = json.loads(capsys.readouterr().out)
     assert not w["fell"] and "stop" in w["modes"] and w["goal"]["x_m"] == 0.3
-    assert abs(w["final_pose"]["x_m"] - 0.3) < 0.1 and abs(w["final_pose"]["y_m"]) < 0.1
+    assert abs(w["final_pose"]["x_m"] - 0.3) < 0.05 and abs(w["final_pose"]["y_m"]) < 0.05
 
 
 @pytest.mark.slow

@@ -105,20 +105,22 @@ def test_an_engine_walk_replays_with_its_footprints_taken_and_first_planned(
     at its support exchanges; the planned ones are its core's walked alone (no feedback),
     which for a forward command are the nominal strides (exact)."""
     from naogait.engine.motion import straight
+    from naogait.engine.params import EngineParams
     from naogait.engine.run import run_engine
     from naogait.report.replay import engine_replay_data
 
-    r = run_engine(straight(0.1), 3.0, record=True)
+    r = run_engine(straight(0.1), 4.0, record=True)
     d = engine_replay_data(r, "engine")
     e = r.motion.engines[0]
-    assert d["frames"] == 151 and d["ghost"] is None and not d["fell"]
+    assert d["frames"] == 201 and d["ghost"] is None and not d["fell"]
     assert [p["t"] for p in d["footprints"]] == [round(t, 3) for t in e.exchanges]
     planned = d["planned_footprints"]
-    assert len(e.steps) >= 6 and len(planned) >= 6  # measured 10 taken (catching), 7 planned
-    assert planned[0]["t"] == pytest.approx(0.5 + 0.4 + 0.28)  # stand, weight shift, a step
+    assert len(e.steps) >= 6 and len(planned) >= 6  # measured 13 taken (catching), 8 planned
+    T = EngineParams().step_time
+    assert planned[0]["t"] == pytest.approx(0.5 + 0.4 + T)  # stand, weight shift, a step
     ahead = [p["pos"][0] for p in planned if p["side"] == "left"]
-    strides = np.diff(ahead)  # each stride: 2 steps of 0.1 m/s x 0.28 s
-    assert np.abs(strides - 2 * 0.1 * 0.28).max() < 1e-6
+    strides = np.diff(ahead)  # each stride: 2 steps of 0.1 m/s x T
+    assert np.abs(strides - 2 * 0.1 * T).max() < 1e-6
     assert main(["walk", "--engine", "--velocity", "0.1,0,0", "--duration", "1",
                  "--replay", str(tmp_path / "e.html")]) == 0  # fmt: skip
     assert "planned_footprints" in (tmp_path / "e.html").read_text()

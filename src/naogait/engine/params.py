@@ -46,7 +46,7 @@ GYRO_GAINS: Final = ("gyro_pitch", "gyro_roll", "gyro_hip_roll")
 class EngineParams:
     """The online walk engine's settings (see :data:`RANGES` for each one's unit and range)."""
 
-    step_time: float = 0.28
+    step_time: float = 0.36
     lift: float = 0.02
     torso_height: float = 0.31
     width: float = 0.10

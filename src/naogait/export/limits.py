@@ -92,9 +92,9 @@ ENGINE_ROBOT_RANGES: Final[dict[str, tuple[float, float]]] = {
     "max_turn": (0.0, 1.0),
 }
 #: A motor of an engine walk may sit at its torque limit in simulation for at most this long
-#: in a row [s] (half of the default step: a servo saturated longer cannot hold its leg
-#: through a support phase); the engine's unperturbed 8-s walks measure 0.12 s at 0.1 m/s,
-#: 0.21 s at 0.2 m/s.
+#: in a row [s] (40 % of the default 0.36-s step: a servo saturated longer cannot hold its
+#: leg through a support phase); the engine's unperturbed 8-s walks measure 0.08-0.09 s at
+#: 0.1-0.3 m/s (with 0.28-s steps 0.12 s at 0.1 m/s, 0.21 s at 0.2 m/s).
 SATURATION_MAX: Final = 0.15
 
 
