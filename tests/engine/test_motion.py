@@ -90,3 +90,12 @@ def test_the_verb(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["walk", "--engine", "--suite"]) == 2
     assert main(["walk", "--engine", "--velocity", "0.1,0,0", "--duration", "1e9"]) == 2
     assert "duration" in capsys.readouterr().err
+
+
+def test_it_stops_and_stands_after_a_fast_walk() -> None:
+    """Stopped from 0.25 m/s, the engine closes its feet and stands without falling (with the
+    standing bias learnt over 0.1 s, as before, it fell forward 2 s after it stood)."""
+    from naogait.engine.export_checks import export_commands
+
+    (w,) = engine_walk(export_commands(straight(0.25), 6.0), 9.0, robot_ik=True)
+    assert not w.fell and w.modes[-1] == "stop" and w.velocity[0] < 0.02  # measured ~0

@@ -31,9 +31,11 @@ CATCH_MISS = 0.01
 #: How fast the engine learns the slow difference between measured and planned CoM, per tick
 #: (a 1-s time constant).
 BIAS_RATE = 0.01
-#: ... and standing (a 0.1-s time constant): a feedback that chased a calibration error would
-#: walk the pattern away by feedback / BIAS_RATE times it.
-STAND_BIAS_RATE = 0.1
+#: ... and standing, at once: standing, every difference is taken as bias and the pattern
+#: holds the capture point between the feet on its own (a feedback that chased a calibration
+#: error would walk the pattern away by feedback / BIAS_RATE times it; with a 0.1-s time
+#: constant, a robot stopped from 0.2 m/s learnt half its forward lean and fell 1.5 s later).
+STAND_BIAS_RATE = 1.0
 #: The swing foot's horizontal motion ends at this fraction of the step (its descent at 1).
 HORIZONTAL = 0.8
 #: The swing foot is down at this fraction of the step, and pressed this far [m] at its end.
@@ -217,7 +219,7 @@ class WalkEngine:
                 self.mode = FALLEN
             # the slow part of the difference (the servos' sag, the joints' calibration, the
             # estimate's bias) is learnt, the fast part (a push, a slip) pulls the pattern with
-            # the robot; standing, where the difference is all bias, it is learnt at once
+            # the robot; standing, the difference is taken as bias at once (STAND_BIAS_RATE)
             k, beta = p["feedback"], (STAND_BIAS_RATE if self.mode == STAND else BIAS_RATE)
             if not self.measured:
                 self.measured = True
