@@ -29,7 +29,8 @@ def test_the_engine_row_beside_a_gait() -> None:
     assert eng["speed_m_s"] == pytest.approx(eng["distance_m"] / 10.5)  # type: ignore[operator]
     assert eng["energy_per_m_j"] == pytest.approx(eng["energy_j"] / eng["distance_m"])  # type: ignore[operator]
     line = text_table(c.rows).splitlines()[-1]
-    assert line.startswith("engine 0.07") and line.split()[2] == "-"
+    assert line.startswith("engine 0.07") and line.split()[2:4] == ["engine", "-"]
+    assert "survival" not in text_table(c.rows)  # no trials, no column
     assert "energy per metre walked" in verdict(c.rows)
     assert "online walk engine" in c.explanation
     page = html_report(c.runs, c.rows, c.robustness)
@@ -51,3 +52,15 @@ def test_compare_engine_misuse_is_one_line(
         err = capsys.readouterr().err
         assert needle in err and err.count("\n") == 1, err
     assert not (tmp_path / "r").exists()
+
+
+def test_the_text_table_has_survival_with_its_interval() -> None:
+    rows = [
+        {"gait": "a", "run": "open loop", "thesis_F_eR_F_eL_mm": None, "fell": False,
+         "distance_m": 1.0, "speed_m_s": 0.1, "energy_j": 80.0, "charge_a_s": 160.0,
+         "delta_w_model_R_mm": 40.0, "delta_w_model_L_mm": 41.0, "delta_w_sim_R_mm": 60.0,
+         "delta_w_sim_L_mm": 61.0, "delta_w_naoqisim_R_mm": 45.0, "delta_w_naoqisim_L_mm": 46.0,
+         "survival_rate": 0.77, "survival_ci95": (0.705, 0.825)},
+    ]  # fmt: skip
+    head, line = text_table(rows).splitlines()  # type: ignore[arg-type]
+    assert "survival % (95 % CI)" in head and "77.0 (70.5-82.5)" in line and "open loop" in line

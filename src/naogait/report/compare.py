@@ -244,10 +244,13 @@ def energy_explanation(rows: list[dict[str, object]]) -> str:
 
 
 def text_table(rows: list[dict[str, object]]) -> str:
-    """The comparison table as plain text (what ``naogait compare`` prints)."""
+    """The comparison table as plain text (what ``naogait compare`` prints): with the run
+    (open loop, closed loop, engine) and, when there were trials, survival [% (95 % CI)]."""
+    trials = any("survival_rate" in r for r in rows)
     lines = [
-        f"{'gait':16s} {'dw* model R/L':>15s} {'dw* contact':>15s} {'dw* naoqisim':>15s} "
-        f"{'fell':>5s} {'dist m':>7s} {'speed':>6s} {'E J':>6s} {'Q A s':>6s} thesis R/L"
+        f"{'gait':16s} {'run':11s} {'dw* model R/L':>15s} {'dw* contact':>15s} "
+        f"{'dw* naoqisim':>15s} {'fell':>5s} {'dist m':>7s} {'speed':>6s} {'E J':>6s} "
+        f"{'Q A s':>6s} " + (f"{'survival % (95 % CI)':>21s} " if trials else "") + "thesis R/L"
     ]
     for r in rows:
         v = {
@@ -265,10 +268,18 @@ def text_table(rows: list[dict[str, object]]) -> str:
                 return f"{'fell':>15s}"
             return f"{v[key + '_R_mm']:7.1f}/{v[key + '_L_mm']:<7.1f}"
 
+        survival = ""
+        if trials:
+            ci = r.get("survival_ci95")
+            survival = (
+                f"{100 * v['survival_rate']:8.1f} ({100 * ci[0]:4.1f}-{100 * ci[1]:4.1f}) "
+                if "survival_rate" in v and isinstance(ci, tuple)
+                else f"{'-':>21s} "
+            )
         lines.append(
-            f"{r['gait']!s:16s} {pair('delta_w_model')} {pair('delta_w_sim')}"
-            f" {pair('delta_w_naoqisim')}"
+            f"{r['gait']!s:16s} {r.get('run', '')!s:11s} {pair('delta_w_model')}"
+            f" {pair('delta_w_sim')} {pair('delta_w_naoqisim')}"
             f" {r['fell']!s:>5s} {v['distance_m']:7.3f} {v['speed_m_s']:6.3f}"
-            f" {v['energy_j']:6.1f} {v['charge_a_s']:6.1f} {thesis}"
+            f" {v['energy_j']:6.1f} {v['charge_a_s']:6.1f} {survival}{thesis}"
         )
     return "\n".join(lines)
