@@ -163,26 +163,21 @@ def _run_engine(args: argparse.Namespace, params: ScriptParams) -> int:
     """``export --engine``: the checks of :mod:`naogait.engine.export_checks`, then the folder."""
     from naogait.cli.engine_args import engine_commands
     from naogait.engine.export import export_engine
-    from naogait.engine.export_checks import STOP_TIME, assess_engine, export_commands
+    from naogait.engine.export_checks import assess_engine
     from naogait.engine.params import EngineParams, load_engine_params
-    from naogait.engine.run import engine_motion
     from naogait.export import safety
 
     engine = load_engine_params(args.engine_config) if args.engine_config else EngineParams()
     commands, duration, goal = engine_commands(args, "export", engine)
     out = output_dir(args.naoqi, force=args.force, what="--naoqi")
     cfg = sim_config(args)
-    found, walk = assess_engine(
+    found, walk, motion = assess_engine(
         commands, duration, engine, params.transition, not args.no_sim_check, cfg, goal
     )
     forced = safety.enforce("the engine walk", found, args.force)
     for v in forced:
         print(f"naogait: forced past: {v}", file=sys.stderr)
-    total = duration + STOP_TIME
-    motion = engine_motion(
-        export_commands(commands, duration, goal), total, engine, cfg, goal, True
-    )
-    for msg in dict.fromkeys(motion.warnings + list(walk.warnings if walk else [])):
+    for msg in walk.warnings if walk else ():
         print(f"naogait: warning: {msg}", file=sys.stderr)
     info = {
         "engine": {"commands": [list(c) for c in motion.commands], "goal": goal},
@@ -192,7 +187,7 @@ def _run_engine(args: argparse.Namespace, params: ScriptParams) -> int:
         },
         "simulated_walk": walk.summary() if walk else None,
     }
-    for f in export_engine(motion, total, out, args.sdk, params, forced, info):
+    for f in export_engine(motion, motion.duration, out, args.sdk, params, forced, info):
         print(f"wrote {f}")
     return 0
 

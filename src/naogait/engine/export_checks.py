@@ -22,7 +22,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from naogait.engine.motion import Command
+from naogait.engine.motion import Command, EngineMotion
 from naogait.engine.params import EngineParams
 from naogait.engine.run import EngineRun, EngineWalk, engine_motion, run_engine
 from naogait.export import limits
@@ -112,15 +112,16 @@ def assess_engine(
     sim_check: bool = True,
     cfg: SimConfig | None = None,
     goal: tuple[float, float, float] | None = None,
-) -> tuple[list[Finding], EngineWalk | None]:
+) -> tuple[list[Finding], EngineWalk | None, EngineMotion]:
     """The checks (module docstring) of the engine walk ``commands`` then a stop at
-    ``duration`` [s], given :data:`STOP_TIME` to stand; the findings and the robot defaults'
-    simulated walk (None when skipped)."""
+    ``duration`` [s], given :data:`STOP_TIME` to stand; the findings, the robot defaults'
+    simulated walk (None when skipped) and the engine's motion as it will be exported (not
+    run: its standing posture, commands, parameters)."""
     limits.check_engine_ranges(params)
     cmds = export_commands(commands, duration, goal)
     total = duration + STOP_TIME
-    q0 = engine_motion(cmds, total, params, cfg, goal, robot_ik=True).q0
-    found: list[Finding] = list(_transition(q0, transition))
+    motion = engine_motion(cmds, total, params, cfg, goal, robot_ik=True)
+    found: list[Finding] = list(_transition(motion.q0, transition))
     first: EngineWalk | None = None
     if not sim_check:
         found.append(Problem("unchecked", "the simulation check was skipped (--no-sim-check)"))
@@ -130,7 +131,7 @@ def assess_engine(
         mine = " (with the --sim-config settings)" if k else ""
         kinds = {getattr(f, "kind", "") for f in found}
         found += [f for f in _one(r, cfg_k, mine) if k == 0 or f.kind not in kinds]
-    return found, first
+    return found, first, motion
 
 
 __all__ = ["STOP_TIME", "assess_engine", "export_commands", "saturation"]
