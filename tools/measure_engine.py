@@ -74,7 +74,11 @@ def pushes() -> dict[str, float]:
 
 def sequence() -> dict[str, float]:
     (w,) = engine_walk(SEQUENCE, 20.0)
-    return {"engine.sequence.fell": float(w.fell), "engine.sequence.steps": float(len(w.footsteps))}
+    return {
+        "engine.sequence.fell": float(w.fell),
+        "engine.sequence.t_fall_s": float(w.t_fall),
+        "engine.sequence.steps": float(len(w.footsteps)),
+    }
 
 
 GROUPS = {"speeds": speeds, "trials": trials, "pushes": pushes, "sequence": sequence}

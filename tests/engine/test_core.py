@@ -175,3 +175,27 @@ def test_it_walks_to_a_pose_and_stops() -> None:
     assert e.mode == core.STAND and e.goal is None and fastest <= core.GOAL_SPEED + 1e-12
     assert math.hypot((a[0] + b[0]) / 2 - 0.5, (a[1] + b[1]) / 2 - 0.2) < 0.02
     assert abs(steps.wrap((a[2] + b[2]) / 2 - math.radians(60.0))) < 0.05
+
+
+def test_it_stops_only_when_both_feet_can_stop_it() -> None:
+    """Told to stop, the engine closes its feet and enters its stop only with the capture
+    point within STOP_REACH of the feet's middle and the CoM slower than STOP_SPEED along
+    the heading; a forward kick before the stop takes one more step first (measured 2 and
+    3). Exact (the rule)."""
+    taken = []
+    for kick in (0.0, 0.15):
+        e = _engine()
+        e.command(0.2, 0.0, 0.0)
+        for _ in range(300):
+            e.tick(None)
+        e.v[0] += kick
+        e.command(0.0, 0.0, 0.0)
+        walked = len(e.steps)
+        while e.mode != core.STOP:
+            e.tick(None)
+            assert e.time < 20.0
+        mid = e._between()
+        assert abs(e.c[0] + e.v[0] / e.omega - mid[0]) < core.STOP_REACH
+        assert abs(e.v[0]) < core.STOP_SPEED and e._closed()
+        taken.append(len(e.steps) - walked)
+    assert taken[1] > taken[0] >= 1

@@ -93,9 +93,11 @@ def test_the_verb(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_it_stops_and_stands_after_a_fast_walk() -> None:
-    """Stopped from 0.25 m/s, the engine closes its feet and stands without falling (with the
-    standing bias learnt over 0.1 s, as before, it fell forward 2 s after it stood)."""
+    """Stopped from 0.25 m/s, the engine steps until both feet can stop it, closes its feet
+    and stands without falling (with the standing bias learnt over 0.1 s it fell forward 2 s
+    after it stood; stopping on the first closed feet, still at 0.1 m/s, it fell forward
+    1.4 s after)."""
     from naogait.engine.export_checks import export_commands
 
-    (w,) = engine_walk(export_commands(straight(0.25), 6.0), 9.0, robot_ik=True)
+    (w,) = engine_walk(export_commands(straight(0.25), 6.0), 11.0, robot_ik=True)
     assert not w.fell and w.modes[-1] == "stop" and w.velocity[0] < 0.02  # measured ~0

@@ -12,7 +12,7 @@ import mujoco
 import numpy as np
 
 from naogait.engine.motion import EngineMotion, straight
-from naogait.engine.robot import READING, Commands, Estimator
+from naogait.engine.robot import READING, Commands, Estimator, support_leg
 from naogait.engine.run import engine_model
 from naogait.model import constants as c
 from naogait.model import fk
@@ -121,3 +121,28 @@ def test_the_vectorised_ik_gives_the_robot_codes_targets() -> None:
     )
     assert len(motion.stream) >= 290 and worst < 1e-8  # measured 4.7e-11
     assert sum(len(e.steps) for e in motion.engines) >= 6
+
+
+def test_the_estimate_stands_on_the_foot_the_fsrs_say_carries_the_robot() -> None:
+    """Walking, a swing foot that carries more than SUPPORT_MARGIN beyond the engine's
+    support foot is the estimate's support leg, at the pose the engine is putting it; both
+    feet down (standing) the engine's leg. Exact (the poses are the engine's)."""
+    m = EngineMotion(straight(0.1), 1.0)
+    e = m.robots[0].engine
+    _, r = _reading(np.random.default_rng(2))
+    e.command(0.1, 0.0, 0.0)
+    for _ in range(60):  # into the first step
+        e.tick(None)
+    assert e.mode == "walk"
+    swing = "left" if e.stance == "right" else "right"
+    loads = {"left": slice(16, 20), "right": slice(20, 24)}
+    r[loads[e.stance]], r[loads[swing]] = [5.0] * 4, [7.0] * 4  # 28 N against 20 N
+    assert support_leg(e, r) == (swing, e.swing_pos[:3])
+    r[loads[swing]] = [6.0] * 4  # 24 N: within the margin
+    assert support_leg(e, r) == (e.stance, e.feet[e.stance])
+    e.mode = "stand"
+    r[loads[swing]] = [20.0] * 4
+    assert support_leg(e, r) == (e.stance, e.feet[e.stance])
+    r[16] = float("nan")
+    e.mode = "walk"
+    assert support_leg(e, r) == (e.stance, e.feet[e.stance])  # no FSRs: the engine's leg

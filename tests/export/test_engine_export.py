@@ -108,9 +108,11 @@ def test_the_script_runs_the_engine_and_walks_as_simulated(
     sim = run_engine([tuple(x) for x in spec["commands"]], spec["duration"], params)  # type: ignore[misc]
     w = sim.walk(0, SimConfig())
     start = len(fake.torso) - len(log) - 1
-    moved = fake.torso[-1][0] - fake.torso[start][0]
-    print(moved, w.final_pose)
-    assert not w.fell and abs(moved - w.final_pose[0]) < 0.05  # measured 1 cm
+    s = sim.run.sensors[0, sim.run.n_settle :]
+    x = sim.sim.sensor(s, "torso_pos")[:: round(0.01 / SimConfig().timestep), 0]
+    n = round(3.0 / 0.01)  # at the stop command (the stop's closing steps may differ by one)
+    walked = fake.torso[start + n][0] - fake.torso[start][0], x[n] - x[0]
+    assert not w.fell and abs(walked[0] - walked[1]) < 0.05  # measured 2.7 cm
 
 
 def _refused(capsys: pytest.CaptureFixture[str], args: list[str], needle: str) -> None:

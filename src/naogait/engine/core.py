@@ -47,6 +47,12 @@ EARLY = 1.0
 #: shift's last ticks keep at least this one.
 STAND_HORIZON = 0.3
 HORIZON_MIN = 0.02
+#: A stop begins on feet side by side only if the capture point is within this much [m] of
+#: their middle along the heading and the CoM slower along it than ``STOP_SPEED`` [m/s] (the
+#: double support's ZMP can catch that much, on servos that yield); otherwise the engine
+#: steps on (in place: the capture point places the step).
+STOP_REACH = 0.02
+STOP_SPEED = 0.08
 #: A step shortened below this share of ``step_time`` caught the robot.
 CAUGHT = 0.85
 _SIDES = ("left", "right")
@@ -336,7 +342,7 @@ class WalkEngine:
         self.swing_pos, self.swing_vel, self.swing_z = list(self.feet[old]), [0.0] * 3, 0.0
         self.t_step, self.T = 0.0, self.p["step_time"]
         self.zmp = list(self._point(self.stance, self.feet[self.stance]))
-        if not moving and self._closed():
+        if not moving and self._closed() and self._capturable():
             self.mode, self.phase_t = STOP, 0.0
             self.zmp = self._dcm_zmp(self._between(), p_time=self.p["stop_time"])
 
@@ -346,6 +352,16 @@ class WalkEngine:
         a, b = self.feet["left"], self.feet["right"]
         dx, _ = rot(-a[2], b[0] - a[0], b[1] - a[1])
         return abs(dx) < 0.015 and abs(wrap(a[2] - b[2])) < 0.05
+
+    def _capturable(self):
+        # type: () -> bool
+        """Can both feet stop the robot: the capture point within :data:`STOP_REACH` of the
+        feet's middle along the heading, the CoM slower along it than :data:`STOP_SPEED`?"""
+        mid, a = self._between(), self.feet[self.stance]
+        xi = [self.c[i] + self.v[i] / self.omega for i in range(2)]
+        dx, _ = rot(-a[2], xi[0] - mid[0], xi[1] - mid[1])
+        vx, _ = rot(-a[2], self.v[0], self.v[1])
+        return abs(dx) < STOP_REACH and abs(vx) < STOP_SPEED
 
     def _out(self, support):
         # type: (str) -> dict[str, object]

@@ -7,7 +7,10 @@ it and the servos:
 * the **state estimate** (:class:`Estimator`): the CoM (x, y) and its velocity in the engine's
   odometry frame from the support leg's joint encoders (the leg's kinematics,
   :func:`naogait.engine.legs.leg_fk`), the inertial angles (roll, pitch) and the support
-  sole's pose the engine holds; the feet's loads from the FSRs; the torso's tilt; the gyro;
+  sole's pose the engine holds; the support leg is the one the FSRs say carries the robot
+  (:func:`support_leg`), not only the engine's clock (a foot that lifts while the engine still
+  stands on it moved the estimate by up to 0.2 m/s); the feet's loads from the FSRs; the
+  torso's tilt; the gyro;
 * the **latency model**: the estimate reaches the engine ``latency`` ticks late (in the
   simulation the modelled sensing delay; on the robot 0, its delay is real);
 * the **inverse kinematics** (:func:`naogait.engine.legs.coupled_ik`; an unreachable pose
@@ -35,6 +38,10 @@ CYCLE = 0.01
 VELOCITY_FILTER = 0.5
 GYRO_FILTER = 0.5
 READING = 24
+#: The estimate's kinematics take the leg that carries this much [N] more than the engine's
+#: support leg (a swing foot that has landed before the engine's exchange, the stance foot
+#: that is already lifting).
+SUPPORT_MARGIN = 5.0
 
 
 def finite(values):
@@ -79,6 +86,23 @@ class Estimator:
         loads = [sum(reading[16:20]), sum(reading[20:24])]
         tilt = math.acos(max(-1.0, min(1.0, math.cos(roll) * math.cos(pitch))))
         return com + list(self.vel) + loads + [tilt, reading[14], reading[15]]
+
+
+def support_leg(engine, reading):
+    # type: (Any, list[float]) -> tuple[str, list[float]]
+    """The leg the estimate stands on and its sole's pose (x, y, yaw) in the odometry frame:
+    the engine's support leg at the engine's pose of it, unless, walking, the swing foot
+    carries :data:`SUPPORT_MARGIN` more by the FSRs: it has landed, and stands where the
+    engine is putting it (where the exchange will put it). (Both feet down, the engine's
+    leg: their loads are alike and would switch the leg back and forth.)"""
+    stance = engine.stance
+    other = "left" if stance == "right" else "right"
+    if engine.mode == "walk" and len(reading) == READING and finite(reading[16:24]):
+        load = {"left": sum(reading[16:20]), "right": sum(reading[20:24])}
+        if load[other] > load[stance] + SUPPORT_MARGIN:  # the swing foot, landed early
+            p = engine.swing_pos
+            return other, [p[0], p[1], p[2]]
+    return stance, engine.feet[stance]
 
 
 class Commands:
@@ -138,8 +162,8 @@ class EngineRobot:
     def sense(self, reading):
         # type: (list[float]) -> list[float] | None
         """The estimate of ``reading``, and the one ``latency`` ticks old (None until then)."""
-        e = self.engine
-        self.delay.append(self.estimator(reading, e.stance, e.feet[e.stance]))
+        side, sole = support_leg(self.engine, reading)
+        self.delay.append(self.estimator(reading, side, sole))
         return self.delay.pop(0) if len(self.delay) > self.latency else None
 
     def skip(self, ticks):
