@@ -24,6 +24,9 @@ The public API (``import naogait as ng``); SI units everywhere (m, kg, s, rad, N
   :func:`measure` (-> :class:`Metrics`, with a :class:`TrialSet`), :func:`executor`
   (local threads or Ray);
 * the 3D replay: :func:`replay_data`, :func:`replay_page`;
+* one robot's servos: :func:`export_excitation` (the stand script), :func:`identify` (fit a
+  recording -> :class:`RobotProfile` of :class:`JointServo`), :func:`load_profile`
+  (``SimConfig().with_profile(p)``; docs/sysid.md);
 * errors: :class:`NaogaitError` and its subclasses in :mod:`naogait.errors`.
 
 Subpackages mirror the pipeline: ``model`` (robot data, MDH kinematics, MJCF/URDF), ``gait``,
@@ -131,6 +134,11 @@ _API = {
     "engine_walk": ("naogait.engine.run", "engine_walk"),
     "EngineRobot": ("naogait.engine.robot", "EngineRobot"),
     "export_engine": ("naogait.engine.export", "export_engine"),
+    "RobotProfile": ("naogait.model.profile", "RobotProfile"),
+    "JointServo": ("naogait.model.profile", "JointServo"),
+    "load_profile": ("naogait.model.profile", "load_profile"),
+    "identify": ("naogait.sysid.fit", "identify"),
+    "export_excitation": ("naogait.export.excitation", "export_excitation"),
     "engine_trials": ("naogait.engine.evaluate", "engine_trials"),
     "engine_pushes": ("naogait.engine.pushes", "engine_pushes"),
 }

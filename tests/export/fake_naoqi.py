@@ -33,6 +33,7 @@ from naogait.sim.config import SimConfig
 from naogait.sim.controls import initial_state, playback_model
 
 _BATTERY = "Device/SubDeviceList/Battery/Charge/Sensor/Value"
+_ACTUATOR = "Device/SubDeviceList/%s/Position/Actuator/Value"
 
 
 class _Future:
@@ -59,10 +60,18 @@ class _Post:
 
 class FakeRobot:
     """The robot standing in the first posture of ``jt``, or (``jt`` None) in the posture
-    ``q0`` (24) [rad] on the model of every joint (the engine's)."""
+    ``q0`` (24) [rad] on the model of every joint (the engine's); with ``stand``, held by the
+    torso :data:`~naogait.sysid.stand.STAND_HEIGHT` above the floor (its legs free: the
+    torso's freedom given a huge armature, its pose reset after every physics step). ALMemory
+    also serves each joint's command (the DCM's actuator value: the command it applies from
+    the moment of the read on)."""
 
     def __init__(
-        self, jt: JointTrajectory | None, cfg: SimConfig | None = None, q0: Any = None
+        self,
+        jt: JointTrajectory | None,
+        cfg: SimConfig | None = None,
+        q0: Any = None,
+        stand: bool = False,
     ) -> None:
         from naogait.sim.model import sim_model
         from naogait.sim.sensing import SensorReader
@@ -78,6 +87,15 @@ class FakeRobot:
             self.data = mujoco.MjData(self.sim.mj)
             state, first = initial_state(jt, self.sim), jt.q[0]
         mujoco.mj_setState(self.sim.mj, self.data, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+        self.stand = None
+        if stand:
+            from naogait.sysid.stand import STAND_HEIGHT
+
+            self.data.qpos[:7] = [0.0, 0.0, STAND_HEIGHT, 1.0, 0.0, 0.0, 0.0]
+            self.stand = np.asarray(self.data.qpos[:7]).copy()
+            # the torso's six degrees of freedom a million kg (m^2) heavier: it barely moves,
+            # the legs swing as on a fixed stand
+            self.sim.mj.dof_armature[:6] = 1e6
         mujoco.mj_forward(self.sim.mj, self.data)  # the sensors of the standing robot
         self.reader = SensorReader(self.sim, self.cfg.fsr_max)
         self.now = 0.0
@@ -85,6 +103,7 @@ class FakeRobot:
         self.motor_joints = np.flatnonzero(act)
         self.target = first.copy()
         self.previous = self.target.copy()
+        self.commanded = first.copy()  # the targets the servos had last [rad]
         m = self.sim.mj
         self.kp = m.actuator_gainprm[: self.sim.n_motors, 0]
         self.kd = -m.actuator_biasprm[: self.sim.n_motors, 2]
@@ -131,7 +150,7 @@ class FakeRobot:
         rate = (self.target - self.previous) / max(dt, 1e-9)
         for k in range(n):
             t = self.now + k * self.cfg.timestep
-            planned = self._task_target(t + self.cfg.timestep)
+            planned = self._task_target(t)  # the command from the step's start on
             if planned is not None:
                 q, v = planned
             else:
@@ -142,10 +161,15 @@ class FakeRobot:
             force = self.push[1] if self.push is not None and pushing else 0.0
             self.data.xfrc_applied[self.sim.torso_body, 0] = force
             mujoco.mj_step(self.sim.mj, self.data)
+            if self.stand is not None:  # held on the stand
+                self.data.qpos[:7] = self.stand
+                self.data.qvel[:6] = 0.0
             snapshot = (np.asarray(self.data.sensordata).copy(), np.asarray(self.data.qpos).copy())
             self.history = [*self.history[-40:], (t + self.cfg.timestep, *snapshot)]
         self.previous = self.target.copy()
         self.now += n * self.cfg.timestep
+        ahead = self._task_target(self.now)  # the command the DCM applies from now on
+        self.commanded = ahead[0].copy() if ahead is not None else self.target.copy()
         self.torso.append(np.asarray(self.data.qpos[:3]).copy())
 
     # --- ALMemory --------------------------------------------------------------------------
@@ -163,6 +187,9 @@ class FakeRobot:
         values = dict(zip(_SENSOR_KEYS, [*r[:4], *(r[4:] / c.GRAVITY)], strict=True))
         values.update(
             {c.POSITION_KEYS[j]: float(sens.q[0, k]) for k, j in enumerate(c.JOINT_NAMES)}
+        )
+        values.update(
+            {_ACTUATOR % j: float(self.commanded[k]) for k, j in enumerate(c.JOINT_NAMES)}
         )
         return [float(self._value(k, values)) for k in keys]
 
@@ -214,6 +241,9 @@ class FakeRobot:
 
     def wakeUp(self) -> None:
         self.events.append("wakeUp")
+
+    def stiffnessInterpolation(self, names: Any, stiffness: float, time: float) -> None:
+        self.events.append(f"stiffness {stiffness:g}")
 
     def rest(self) -> None:
         self.events.append("rest")

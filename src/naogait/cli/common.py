@@ -243,6 +243,12 @@ def add_sim_args(p: argparse.ArgumentParser) -> None:
         "thesis's rectangle, for Tables 7.2/7.3 like with like; docs/robot-model.md)",
     )
     p.add_argument(
+        "--robot-profile",
+        metavar="TOML",
+        help="one robot's servo numbers per joint, as `naogait sysid` fits them (docs/sysid.md); "
+        "the joints it names replace the nominal servo model (robustness draws around them)",
+    )
+    p.add_argument(
         "--closed-loop",
         action="store_true",
         help="run the balance controller every 10 ms on the robot's sensors (docs/control.md)",
@@ -255,8 +261,8 @@ def add_sim_args(p: argparse.ArgumentParser) -> None:
 
 
 def sim_config(args: argparse.Namespace) -> SimConfig:
-    """The simulation settings the arguments ask for (the file, then --feedforward and --sole,
-    then the controller)."""
+    """The simulation settings the arguments ask for (the file, then --feedforward, --sole and
+    --robot-profile, then the controller)."""
     from naogait.sim.config import SimConfig, load_sim_config
 
     cfg = load_sim_config(args.sim_config) if getattr(args, "sim_config", None) else SimConfig()
@@ -264,6 +270,10 @@ def sim_config(args: argparse.Namespace) -> SimConfig:
         cfg = cfg.replace(feedforward=True)
     if getattr(args, "sole", None):
         cfg = cfg.replace(sole=args.sole)
+    if getattr(args, "robot_profile", None):
+        from naogait.model.profile import load_profile
+
+        cfg = cfg.with_profile(load_profile(args.robot_profile))
     closed, file = getattr(args, "closed_loop", False), getattr(args, "controller", None)
     if file and not closed:
         raise UsageError("--controller goes with --closed-loop")

@@ -50,6 +50,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--to", metavar="X,Y,YAW_DEG", help="--engine: walk to this pose [m, m, deg] and stop"
     )
     p.add_argument(
+        "--excitation",
+        metavar="JOINTS",
+        help="instead of a GAIT: the identification script for a robot on a stand, exciting "
+        "JOINTS one at a time (legs, or comma-separated leg motors; docs/sysid.md)",
+    )
+    p.add_argument(
         "--sdk",
         choices=SDKS,
         default="naoqi",
@@ -136,6 +142,38 @@ def _settings(cfg: SimConfig) -> dict[str, str]:
     }
 
 
+def _run_excitation(args: argparse.Namespace) -> int:
+    """``export --excitation JOINTS``: the stand identification folder."""
+    from naogait.cli.sysid_cmd import joints_arg
+    from naogait.export.excitation import export_excitation
+
+    given = [
+        flag
+        for flag, bad in (
+            ("GAIT", args.gait),
+            ("--engine", args.engine),
+            ("--closed-loop", args.closed_loop),
+            ("--csv", args.csv),
+            ("--slope", args.slope),
+            ("--no-sim-check", args.no_sim_check),
+            ("--arm-swing", args.arm_swing != 0.0),
+            ("--robot-profile", args.robot_profile),
+        )
+        if bad
+    ]
+    if given:
+        raise UsageError(f"export: {', '.join(given)} do(es) not go with --excitation")
+    ip = args.ip or "127.0.0.1"
+    params = ScriptParams(ip, args.port, 100.0, args.transition)
+    if not params.local:
+        raise UsageError(f"--ip {ip}: the excitation samples every 10 ms on the robot (127.0.0.1)")
+    joints = joints_arg(args.excitation, "--excitation")
+    out = output_dir(args.naoqi, force=args.force, what="--naoqi")
+    for f in export_excitation(joints, out, args.sdk, params):
+        print(f"wrote {f}")
+    return 0
+
+
 def _engine_misuse(args: argparse.Namespace) -> None:
     """One line for the options that do not go with (or need) --engine."""
     engine_only = ("velocity", "duration", "commands", "to", "engine_config")
@@ -199,6 +237,8 @@ def run(args: argparse.Namespace) -> int:
     from naogait.kinematics.summary import joints_csv
     from naogait.pipeline import prepare
 
+    if args.excitation is not None:
+        return _run_excitation(args)
     _engine_misuse(args)
     closed = bool(args.closed_loop) or args.engine
     ip = args.ip or ("127.0.0.1" if closed else "nao.local")

@@ -75,10 +75,12 @@ class TorqueExcess:
 
 
 def torque_excess(jt: JointTrajectory, servo: ServoParams | None = None) -> list[TorqueExcess]:
-    """The motors whose planned torque (:func:`motor_torques`) exceeds their maximum torque:
-    the one torque-limit check of naogait (export, compare, the optimiser's constraints)."""
-    tau = np.abs(motor_torques(jt, *servo_arrays(servo or ServoParams())))
-    limit = np.array([c.JOINTS[n].max_torque for n in c.MOTOR_NAMES])
+    """The motors whose planned torque (:func:`motor_torques`) exceeds their maximum torque
+    (the servo's: a robot profile's where it names the joint): the one torque-limit check of
+    naogait (export, compare, the optimiser's constraints)."""
+    servo = servo or ServoParams()
+    tau = np.abs(motor_torques(jt, *servo_arrays(servo)))
+    limit = np.array([servo.joint_torque_limit(n) for n in c.MOTOR_NAMES])
     peak = tau.max(axis=0)
     at = tau.argmax(axis=0)
     return [

@@ -26,12 +26,14 @@ NAOGAIT_FILES: Final = (
     "walk.json",
     "control.json",
     "engine.json",
+    "excitation.json",
     "joints.csv",
     "naogait_control.py",
     "naogait_guard.py",
     "naogait_engine/*.py",
     "play_walk_*.py",
     "play_engine_*.py",
+    "excite_*.py",
     MANIFEST,
 )
 #: The one sub-folder an export writes (the engine's robot code).

@@ -115,25 +115,49 @@ def fsr_load(memory):
 def preflight(memory, posture, limits):
     # type: (Any, Any, Dict[str, float]) -> None
     """Battery, leg-joint temperatures and statuses, and the robot standing on its feet."""
+    check_battery_and_heat(memory, limits)
+    if posture.getPostureFamily() != "Standing":
+        raise Refusal("the robot does not stand; put it in StandInit first")
+    if fsr_load(memory) < limits["min_standing_load"]:
+        raise Refusal("the FSRs do not carry the robot; is it on the floor?")
+
+
+def check_battery_and_heat(memory, limits):
+    # type: (Any, Dict[str, float]) -> None
+    """The battery at least ``battery_min``, every leg joint at most ``temperature_max``."""
     battery = float(memory.getData(BATTERY_KEY))
     if battery < limits["battery_min"]:
         raise Refusal(
             "battery at %.0f %%, below %.0f %%: charge it first"
             % (100 * battery, 100 * limits["battery_min"])
         )
+    check_temperatures(memory, limits, limits["temperature_max"])
+
+
+def check_temperatures(memory, limits, hottest):
+    # type: (Any, Dict[str, float], float) -> None
+    """Every leg joint at most ``hottest`` [deg C] and its NAOqi status within limits."""
     temps = read_values(memory, TEMPERATURE_KEYS)
     status = read_values(memory, STATUS_KEYS)
     for name, t, s in zip(LEG_JOINTS, temps, status):
-        if t > limits["temperature_max"] or s > limits["temperature_status_max"]:
+        if t > hottest or s > limits["temperature_status_max"]:
             raise Refusal(
                 "%s is hot (%.0f deg C, NAOqi status %d; limits %.0f deg C, status %d): "
-                "let it cool"
-                % (name, t, s, limits["temperature_max"], limits["temperature_status_max"])
+                "let it cool" % (name, t, s, hottest, limits["temperature_status_max"])
             )
-    if posture.getPostureFamily() != "Standing":
-        raise Refusal("the robot does not stand; put it in StandInit first")
-    if fsr_load(memory) < limits["min_standing_load"]:
-        raise Refusal("the FSRs do not carry the robot; is it on the floor?")
+
+
+def preflight_stand(memory, limits):
+    # type: (Any, Dict[str, float]) -> None
+    """Battery and leg-joint temperatures, and the robot on a stand (or held): its feet carry
+    at most ``max_stand_load`` [N] (an identification moves the legs freely)."""
+    check_battery_and_heat(memory, limits)
+    load = fsr_load(memory)
+    if load > limits["max_stand_load"]:
+        raise Refusal(
+            "the feet carry %.0f N (at most %.0f N): put the robot on a stand or hold it, "
+            "its legs free" % (load, limits["max_stand_load"])
+        )
 
 
 def check_slope(memory, expected, limits):

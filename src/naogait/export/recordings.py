@@ -9,13 +9,19 @@ Accepted layout: a header row, then one row per sample, comma-separated numbers.
   (NAOqi reports kilograms; the ZMP and the indices do not depend on the unit);
 * motor currents [A]: ``<Joint>/ElectricCurrent`` or the ALMemory key
   ``Device/SubDeviceList/<Joint>/ElectricCurrent/Sensor/Value`` (a bare joint name is an
-  angle, never a current).
+  angle, never a current);
+* commanded angles [rad] (identification): ``<Joint>/Command`` or the ALMemory key
+  ``Device/SubDeviceList/<Joint>/Position/Actuator/Value``;
+* motor temperatures [deg C]: ``<Joint>/Temperature`` or the ALMemory key
+  ``Device/SubDeviceList/<Joint>/Temperature/Sensor/Value``.
 
 Every recording naogait's exported scripts write is in this layout. Checks, with one line
 naming the problem: a regular, readable, UTF-8 file; a header and at least one data row;
 finite numbers; time in seconds (a step above 1 s, e.g. milliseconds, is refused); angles
 within the joints' ranges (+-0.2 rad of sensor slack), currents within [-0.05, 10] A, FSR
-values within [0, 200]; and, for each use, the columns that use needs.
+values within [0, 200], temperatures within [-20, 150] deg C; and, for each use, the columns
+that use needs (identification also a regular sample time: no gap above
+:data:`MAX_GAP` [s]).
 """
 
 from __future__ import annotations
@@ -34,12 +40,23 @@ from naogait.errors import GaitFileError, RecordingError
 from naogait.files import MAX_RECORDING_BYTES, check_input
 from naogait.model import constants as c
 
-Need = Literal["joints", "fsr", "currents"]
+Need = Literal["joints", "fsr", "currents", "commands"]
 #: Slack of recorded joint angles beyond the joint ranges [rad] (encoder noise, limits).
 ANGLE_SLACK: Final = 0.2
 CURRENT_RANGE: Final = (-0.05, 10.0)  # [A]
 FSR_RANGE: Final = (0.0, 200.0)  # kg or N
 MAX_TIME_STEP: Final = 1.0  # [s]
+TEMPERATURE_RANGE: Final = (-20.0, 150.0)  # [deg C]
+#: The longest gap between samples identification accepts [s] (five DCM cycles).
+MAX_GAP: Final = 0.05
+
+
+def command_key(joint: str) -> str:
+    return f"Device/SubDeviceList/{joint}/Position/Actuator/Value"
+
+
+def temperature_key(joint: str) -> str:
+    return f"Device/SubDeviceList/{joint}/Temperature/Sensor/Value"
 
 
 @dataclass(frozen=True)
@@ -52,6 +69,9 @@ class Recording:
         q: joint angles [rad] (N, 24), zero for the joints not recorded; joints: those recorded.
         fsr: the 8 FSR values (N, 8) in the order of ``FSR_KEYS``, or None.
         current: motor currents [A] by joint, (N,) each.
+        command: commanded angles [rad] (N, 24), zero for the joints not recorded;
+            commanded: the joints whose commands were recorded.
+        temperature: motor temperatures [deg C] by joint, (N,) each.
     """
 
     path: str
@@ -60,6 +80,9 @@ class Recording:
     joints: tuple[str, ...]
     fsr: np.ndarray | None
     current: dict[str, np.ndarray]
+    command: np.ndarray | None = None
+    commanded: tuple[str, ...] = ()
+    temperature: dict[str, np.ndarray] | None = None
 
     def require(self, need: Need, joints: tuple[str, ...] = c.ALL_LEG_JOINTS) -> None:
         """Refuse a recording without what a use needs (naming what it does hold)."""
@@ -75,6 +98,8 @@ class Recording:
                 )
         elif need == "fsr" and self.fsr is None:
             raise RecordingError(self.path, f"has no FSR columns (it holds {holds})")
+        elif need == "commands":
+            self._require_commands(joints, holds)
         elif need == "currents" and not self.current:
             raise RecordingError(
                 self.path,
@@ -84,6 +109,26 @@ class Recording:
         if need == "fsr" and self.fsr is not None and not np.any(self.fsr.sum(axis=1) > 0.0):
             raise RecordingError(self.path, "its FSRs read no load at any sample")
 
+    def _require_commands(self, joints: tuple[str, ...], holds: str) -> None:
+        missing = [j for j in joints if j not in self.joints or j not in self.commanded]
+        if missing:
+            raise RecordingError(
+                self.path,
+                f"misses the commanded or measured angles of {', '.join(missing[:4])}"
+                + (" ..." if len(missing) > 4 else "")
+                + f" (it holds {holds}); commands are named <Joint>/Command or by their "
+                "ALMemory key",
+            )
+        if len(self.t) > 1:
+            gaps = np.diff(self.t)
+            k = int(np.argmax(gaps))
+            if gaps[k] > MAX_GAP:
+                raise RecordingError(
+                    self.path,
+                    f"has a gap of {gaps[k]:.3f} s at t = {self.t[k]:.3f} s (at most "
+                    f"{MAX_GAP:g} s between samples: the fit replays every command)",
+                )
+
     def describe(self) -> str:
         parts = []
         if self.joints:
@@ -92,6 +137,10 @@ class Recording:
             parts.append("8 FSRs")
         if self.current:
             parts.append(f"{len(self.current)} current(s)")
+        if self.commanded:
+            parts.append(f"{len(self.commanded)} command(s)")
+        if self.temperature:
+            parts.append(f"{len(self.temperature)} temperature(s)")
         return ", ".join(parts) or "no column naogait reads"
 
 
@@ -208,6 +257,9 @@ def read_recording(
     q = np.zeros((n, c.N_JOINTS))
     joints = []
     current: dict[str, np.ndarray] = {}
+    command = np.zeros((n, c.N_JOINTS))
+    commanded: list[str] = []
+    temperature: dict[str, np.ndarray] = {}
 
     def column(keys: tuple[str, ...], lo: float, hi: float, what: str) -> np.ndarray | None:
         """The first of ``keys`` present, checked to lie in [lo, hi] (None if absent)."""
@@ -236,6 +288,14 @@ def read_recording(
         )
         if amps is not None:
             current[name] = amps.copy()  # not a view: the table's block is freed after reading
+        cmd = column((f"{name}/Command", command_key(name)), lo, hi, f"{name}'s command in rad")
+        if cmd is not None:
+            command[:, j] = cmd
+            commanded.append(name)
+        deg = column((f"{name}/Temperature", temperature_key(name)), *TEMPERATURE_RANGE,
+                     "a temperature in deg C")  # fmt: skip
+        if deg is not None:
+            temperature[name] = deg.copy()
     fsr = None
     if any(k in col for k in c.FSR_KEYS):
         missing = [k for k in c.FSR_KEYS if k not in col]
@@ -249,4 +309,7 @@ def read_recording(
             raise RecordingError(
                 where, f"FSR {c.FSR_KEYS[j]} reads {fsr[k, j]:.6g}, outside [{lo}, {hi}]"
             )
-    return Recording(where, t - t[0], q, tuple(joints), fsr, current)
+    return Recording(
+        where, t - t[0], q, tuple(joints), fsr, current,
+        command if commanded else None, tuple(commanded), temperature or None,
+    )  # fmt: skip

@@ -35,6 +35,7 @@ import numpy as np
 
 from naogait.errors import ParameterError
 from naogait.model import constants as c
+from naogait.model.profile import JointServo
 
 #: Estimated rotor inertia of the Nao's DC motors [kg m^2] (order of a 17-22 mm coreless motor).
 ROTOR_INERTIA: Final = 2.5e-8
@@ -74,6 +75,10 @@ class ServoParams:
             (1: ``max_torque / max_velocity`` of each joint, 0.47-0.80 N m s/rad at the legs;
             0: none) [-].
         rotor_inertia: motor rotor inertia [kg m^2]; armature = rotor_inertia * ratio^2.
+        joints: per-joint numbers that replace the group's and the model's (a robot profile,
+            :class:`naogait.model.profile.JointServo` by NAOqi joint name: kp, passive
+            damping, armature, Coulomb friction, torque limit); the servo's ``kd`` stays the
+            group's.
     """
 
     kp: MappingProxyType[str, float] = field(
@@ -84,8 +89,13 @@ class ServoParams:
     )
     back_emf: float = 1.0
     rotor_inertia: float = ROTOR_INERTIA
+    joints: MappingProxyType[str, JointServo] = field(default_factory=lambda: MappingProxyType({}))
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "joints", MappingProxyType(dict(self.joints)))
+        for name, servo in self.joints.items():
+            if name not in c.JOINT_INDEX or not isinstance(servo, JointServo):
+                raise ParameterError(f"joints.{name}", servo, "must be a JointServo of a joint")
         for attr in ("kp", "kd"):
             table = getattr(self, attr)
             if not isinstance(table, MappingProxyType):
@@ -105,11 +115,14 @@ class ServoParams:
                 tuple(sorted(self.kd.items())),
                 self.back_emf,
                 self.rotor_inertia,
+                tuple(sorted(self.joints.items())),
             )
         )
 
     def joint_kp(self, joint: str) -> float:
         """Position gain of one joint [N m/rad]."""
+        if joint in self.joints:
+            return self.joints[joint].kp
         return float(self.kp[joint_group(joint)])
 
     def joint_kd(self, joint: str) -> float:
@@ -119,12 +132,26 @@ class ServoParams:
     def joint_damping(self, joint: str) -> float:
         """Passive viscous damping of one joint [N m s/rad]: ``back_emf`` times the slope of
         the motor's speed-torque line through the joint, max torque / max velocity."""
+        if joint in self.joints:
+            return self.joints[joint].damping
         j = c.JOINTS[joint]
         return self.back_emf * j.max_torque / float(c.MAX_VELOCITY[c.JOINT_INDEX[joint]])
 
     def joint_armature(self, joint: str) -> float:
         """Reflected rotor inertia of one joint [kg m^2]."""
+        if joint in self.joints:
+            return self.joints[joint].armature
         return self.rotor_inertia * c.JOINTS[joint].gear_ratio ** 2
+
+    def joint_frictionloss(self, joint: str) -> float:
+        """Coulomb friction of one joint [N m] (0 in the nominal model)."""
+        return self.joints[joint].frictionloss if joint in self.joints else 0.0
+
+    def joint_torque_limit(self, joint: str) -> float:
+        """The servo's torque limit of one joint [N m] (nominal: the motor's maximum)."""
+        if joint in self.joints:
+            return self.joints[joint].torque_limit
+        return c.JOINTS[joint].max_torque
 
 
 def _mp(d: dict[str, float]) -> MappingProxyType[str, float]:

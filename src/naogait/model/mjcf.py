@@ -131,6 +131,12 @@ def _sole_geoms(side: c.Side, sole: Sole) -> list[str]:
     return out
 
 
+def _friction(servo: ServoParams, joint: str) -> str:
+    """The joint's Coulomb friction attribute (none in the nominal model: its XML unchanged)."""
+    f = servo.joint_frictionloss(joint)
+    return f' frictionloss="{f:.17g}"' if f > 0.0 else ""
+
+
 def _sensors(motors: list[str], sole: Sole) -> list[str]:
     out = ["  <sensor>"]
     sides: tuple[c.Side, c.Side] = ("left", "right")
@@ -181,7 +187,7 @@ def _body_xml(
         lines.append(
             f'{pad}  <joint name="{j.name}" axis="{_f(*j.axis)}" range="{_f(j.lower, j.upper)}" '
             f'damping="{servo.joint_damping(j.name):.17g}" '
-            f'armature="{servo.joint_armature(j.name):.17g}"/>'
+            f'armature="{servo.joint_armature(j.name):.17g}"{_friction(servo, j.name)}/>'
         )
     lines.append(
         f'{pad}  <inertial pos="{_f(*ine.com)}" mass="{ine.mass:.17g}" '
@@ -256,11 +262,11 @@ def build_mjcf(
     root = tree.BODIES[0]
     actuators = []
     for name in motors:
-        j = c.JOINTS[name]
+        limit = servo.joint_torque_limit(name)
         actuators.append(
             f'    <position name="{name}" joint="{name}" kp="{servo.joint_kp(name):.17g}" '
             f'kv="{servo.joint_kd(name):.17g}" ctrllimited="false" '
-            f'forcerange="{_f(-j.max_torque, j.max_torque)}"/>'
+            f'forcerange="{_f(-limit, limit)}"/>'
         )
     for axis, gear in (("x", "1 0 0 0 0 0"), ("y", "0 1 0 0 0 0")):
         actuators.append(

@@ -20,6 +20,7 @@ from naogait.errors import ParameterError
 from naogait.files import read_toml, strict_keys
 from naogait.model import constants as c
 from naogait.model.actuation import GROUPS, MotorParams, ServoParams
+from naogait.model.profile import RobotProfile
 from naogait.model.sole import DEFAULT_SOLE, SOLES
 
 #: The finest physics step naogait simulates with [s].
@@ -123,6 +124,12 @@ class SimConfig:
     def replace(self, **changes: Any) -> SimConfig:
         """A copy with some fields changed (validated again)."""
         return replace(self, **changes)
+
+    def with_profile(self, profile: RobotProfile) -> SimConfig:
+        """A copy whose servos take a robot profile's numbers for the joints it names
+        (:mod:`naogait.model.profile`)."""
+        joints = {**self.servo.joints, **profile.joints}
+        return replace(self, servo=replace(self.servo, joints=MappingProxyType(joints)))
 
     def digest(self) -> str:
         """A short digest of every setting (for caches of simulated results)."""

@@ -1,0 +1,93 @@
+"""Synthetic stand recordings: what a robot with known servo numbers would record for an
+excitation, from naogait's own MuJoCo (the test of identification, docs/sysid.md) — with the
+V5's encoder quantisation, sensor noise and a command-to-encoder latency."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Final
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+from naogait.model import constants as c
+from naogait.model.actuation import ServoParams
+from naogait.model.profile import JointServo
+from naogait.sysid.stand import initial_qpos, resample, stand_controls, stand_spec
+
+#: The V5's joint encoders: 12-bit magnetic rotary encoders, 2 pi / 4096 [rad] a count.
+QUANTUM: Final = 2 * np.pi / 4096
+#: The encoders' noise, 1 sigma [rad] (about a count).
+NOISE: Final = 0.001
+_ENCODED = tuple(j for j in c.ALL_LEG_JOINTS)
+
+
+def synthesize(
+    t: np.ndarray,
+    q_cmd: np.ndarray,
+    servo: ServoParams | None = None,
+    latency_ticks: int = 1,
+    noise: float = NOISE,
+    quantum: float = QUANTUM,
+    seed: int = 0,
+) -> np.ndarray:
+    """The measured angles (N, 24) [rad] (the legs'; the others are the commands) of a robot
+    on the stand with ``servo``'s numbers told ``q_cmd`` (N, 24) at times ``t`` (10-ms grid),
+    the commands acting ``latency_ticks`` late, each reading with Gaussian ``noise`` [rad]
+    and rounded to ``quantum`` [rad] (0: none)."""
+    model = stand_spec(servo, _ENCODED).compile()
+    delayed = np.concatenate([np.repeat(q_cmd[:1], latency_ticks, axis=0), q_cmd])[: len(t)]
+    fine_t, fine_q = resample(t, delayed, model.opt.timestep)
+    ctrl = stand_controls(model, fine_t, fine_q)
+    data = mujoco.MjData(model)
+    data.qpos[:] = initial_qpos(model, q_cmd[0])
+    mujoco.mj_forward(model, data)
+    size = mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    state0 = np.empty(size)
+    mujoco.mj_getState(model, data, state0, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    _, sensors = rollout.rollout(model, data, state0, ctrl[:-1])
+    enc = np.vstack([[q_cmd[0][[c.JOINT_INDEX[j] for j in _ENCODED]]], sensors[0]])
+    per = round(0.01 / model.opt.timestep)
+    out = q_cmd.copy()
+    read = enc[::per][: len(t)]
+    rng = np.random.default_rng(seed)
+    read = read + rng.normal(0.0, noise, read.shape) if noise > 0 else read
+    if quantum > 0:
+        read = np.round(read / quantum) * quantum
+    out[: len(read), [c.JOINT_INDEX[j] for j in _ENCODED]] = read
+    return out
+
+
+def perturbed(
+    joints: Sequence[str], seed: int, spread: float = 0.2, armature: bool = False
+) -> dict[str, JointServo]:
+    """Servo numbers of a made-up robot (the synthetic tests' and docs/sysid.md's): per joint
+    kp, damping and torque limit (and with ``armature`` the armature; otherwise the motor's
+    nominal) each drawn within ``spread`` of nominal (the torque limit then 10 % lower: a
+    worn motor), friction 0.03 N m."""
+    from naogait.sysid.problem import nominal
+
+    rng = np.random.default_rng(seed)
+    out = {}
+    for j in joints:
+        n, f = nominal(j), rng.uniform(1.0 - spread, 1.0 + spread, 4)
+        arm = n.armature * f[2] if armature else n.armature
+        out[j] = JointServo(n.kp * f[0], n.damping * f[1], arm, 0.03, n.torque_limit * f[3] * 0.9)
+    return out
+
+
+def recording_csv(t: np.ndarray, q_cmd: np.ndarray, q_meas: np.ndarray) -> str:
+    """A recording's CSV text in the layout the exported excitation script writes (time [s];
+    per leg joint its measured and commanded angle [rad],
+    :mod:`naogait.export.recordings`)."""
+    cols = [c.JOINT_INDEX[j] for j in _ENCODED]
+    header = ["time"] + [j for j in _ENCODED] + [f"{j}/Command" for j in _ENCODED]
+    rows = [",".join(header)]
+    for k in range(len(t)):
+        vals = [t[k], *q_meas[k, cols], *q_cmd[k, cols]]
+        rows.append(",".join(f"{v:.9g}" for v in vals))
+    return "\n".join(rows) + "\n"
+
+
+__all__ = ["NOISE", "QUANTUM", "perturbed", "recording_csv", "synthesize"]

@@ -1,0 +1,110 @@
+"""Identification (naogait.sysid): synthetic stand recordings of a robot with known servo
+numbers — naogait's MuJoCo with the V5's encoder noise (1 mrad), 12-bit quantisation and a
+20-ms latency — give the numbers back; bad recordings are refused with one line.
+Tolerances: the latency exact (one tick is 10 ms) and the residual at the encoders' noise
+(below 1.5 mrad; 1.1 is the noise and quantisation) for every leg motor; kp, damping and the
+torque limit within 5 % for the motors that swing a heavy part of the leg (hip yaw-pitch,
+hip pitch, knees: measured at most 4.5 %), within 10 % for one knee on its own (measured
+7.9 %: the noise draw moves a knee's kp by up to 7 %); the hip rolls and the ankles are not
+held to their numbers (measured 12-18 % and 17-106 % off: docs/sysid.md); the armature held
+at the motor's value (the truth's too: it is the motor's, not the robot's wear); friction
+within 3 sigma of its own reported uncertainty."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from naogait.cli.main import main
+from naogait.model.actuation import ServoParams
+from naogait.model.profile import JointServo
+from naogait.sysid.excitation import excitation
+from naogait.sysid.fit import JointFit, fit_joint, identify
+from naogait.sysid.stand import LEG_MOTORS
+from naogait.sysid.synth import perturbed, synthesize
+
+WELL = ("kp", "damping", "torque_limit")
+
+
+def _check(fit: JointFit, true: JointServo, tol: float = 0.05) -> None:
+    for k in WELL:
+        assert abs(getattr(fit.servo, k) / getattr(true, k) - 1) < tol, (fit.joint, k)
+    assert fit.servo.armature == true.armature and "armature" not in fit.sigma  # held
+    s = fit.sigma.get("frictionloss", np.inf)
+    assert abs(fit.servo.frictionloss - true.frictionloss) < 3 * s, fit.joint
+
+
+def test_a_knee_comes_back_at_a_known_latency() -> None:
+    true = perturbed(("LKneePitch",), 3)
+    t, q = excitation(["LKneePitch"])
+    meas = synthesize(t, q, ServoParams(joints=true), latency_ticks=2, seed=3)
+    f = fit_joint("LKneePitch", t, q, meas, ticks=2)
+    _check(f, true["LKneePitch"], tol=0.10)
+    assert f.rms < 0.0015  # the encoders' noise and quantisation: 1.1 mrad
+
+
+@pytest.mark.slow
+def test_every_leg_motor_comes_back_with_its_latency() -> None:
+    """The whole excitation, every leg motor perturbed, identified in two passes."""
+    true = perturbed(LEG_MOTORS, 1)
+    t, q = excitation(LEG_MOTORS)
+    meas = synthesize(t, q, ServoParams(joints=true), latency_ticks=2)
+    profile, fits = identify(t, q, meas)
+    assert profile.latency == pytest.approx(0.02)
+    heavy = {"LHipYawPitch", "LHipPitch", "RHipPitch", "LKneePitch", "RKneePitch"}
+    for f in fits:
+        assert f.latency_ticks == 2 and f.rms < 0.0015, f.joint
+        if f.joint in heavy:
+            _check(f, true[f.joint])
+
+
+def _csv(tmp_path: Path) -> Path:
+    out = tmp_path / "rec.csv"
+    assert main(["sysid", "--synthesize", str(out), "--joints", "LKneePitch"]) == 0
+    return out
+
+
+def test_bad_recordings_are_refused_with_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    good = _csv(tmp_path).read_text().splitlines()
+    header, rows = good[0].split(","), good[1:]
+    k = header.index("LKneePitch/Command")
+
+    def cut(col: int) -> list[str]:
+        return [",".join(c for i, c in enumerate(line.split(",")) if i != col) for line in good]
+
+    def cell(row: int, value: str) -> list[str]:
+        cells = rows[row].split(",")
+        cells[k] = value
+        return [good[0], *rows[:row], ",".join(cells), *rows[row + 1 :]]
+
+    backwards = [good[0], *rows[:10], rows[20], *rows[11:]]
+    gap = [good[0], *rows[:100], *rows[110:]]
+    cases = {
+        "missing": (cut(k), "commanded or measured"),
+        "nan": (cell(50, "nan"), "not finite"),
+        "backwards": (backwards, "time does not increase"),
+        "gap": (gap, "gap of 0.110 s"),
+        "empty": ([good[0]], "no data rows"),
+    }
+    capsys.readouterr()
+    for what, (lines, needle) in cases.items():
+        path = tmp_path / f"{what}.csv"
+        path.write_text("\n".join(lines) + "\n")
+        assert (
+            main(["sysid", str(path), "--joints", "LKneePitch", "--out", str(tmp_path / "p.toml")])
+            == 2
+        )
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and needle in err, (what, err)
+        assert not (tmp_path / "p.toml").exists()
+    for args in (
+        ["sysid"],
+        ["sysid", "x.csv", "--robot-profile", "p.toml"],
+        ["sysid", "--joints", "Foo", "x.csv"],
+    ):
+        assert main(args) == 2
+        assert capsys.readouterr().err.count("\n") == 1
