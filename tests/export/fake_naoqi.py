@@ -116,6 +116,8 @@ class FakeRobot:
         self.status = 0
         self.family = "Standing"
         self.read_delay = 0.0
+        self.stiffness = 1.0  # the hardness ALMemory serves for every joint [0-1] ...
+        self.limp = False  # ... which a limp robot never changes
         #: ALMemory serves the sensors as they were this long ago [s] (the robot's sensing
         #: delay; 0: as they are).
         self.sensor_delay = 0.0
@@ -200,6 +202,8 @@ class FakeRobot:
             return self.temperature
         if key.endswith("/Temperature/Sensor/Status"):
             return float(self.status)
+        if key.endswith("/Hardness/Actuator/Value"):
+            return self.stiffness
         return 0.0
 
     def getData(self, key: str) -> float:
@@ -244,6 +248,8 @@ class FakeRobot:
 
     def stiffnessInterpolation(self, names: Any, stiffness: float, time: float) -> None:
         self.events.append(f"stiffness {stiffness:g}")
+        if not self.limp:
+            self.stiffness = float(stiffness)
 
     def rest(self) -> None:
         self.events.append("rest")

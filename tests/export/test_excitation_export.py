@@ -81,7 +81,7 @@ def test_sysid_fits_the_scripts_recording(
     assert load_profile(profile).joints["LKneePitch"].kp == pytest.approx(fit["kp"], rel=1e-12)
 
 
-def test_the_script_refuses_a_robot_on_its_feet_and_an_unconfirmed_start(
+def test_the_script_refuses_a_robot_on_its_feet_unconfirmed_hot_or_limp(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
     folder = _export(tmp_path)
@@ -98,6 +98,11 @@ def test_the_script_refuses_a_robot_on_its_feet_and_an_unconfirmed_start(
     hot.temperature = 60.0  # above the identification's start limit (55 deg C)
     assert run_script(folder, script_name("naoqi"), hot, monkeypatch, out, "STAND") == 2
     assert "hot" in capsys.readouterr().err
+    limp = _robot(folder)
+    limp.stiffness, limp.limp = 0.0, True  # its boards do not take the stiffness
+    assert run_script(folder, script_name("naoqi"), limp, monkeypatch, out, "STAND") == 3
+    assert "stiffness is 0.00" in capsys.readouterr().err
+    assert "stiffness 0" in limp.events and "walk" not in limp.events  # never excited
 
 
 def test_export_misuse_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -10,7 +10,8 @@ joint (the export refuses otherwise, even with ``--force``).
 On the robot (NAOqi 2.1/2.8 on Python 2.7, or 2.9 on Python 3; run there, 127.0.0.1): the
 manifest; battery, temperatures and the feet free (the FSRs carry at most
 ``max_stand_load``: on a stand, or held); a typed confirmation; life and breathing off; the
-leg stiffness ramped to 1 over 1 s; the stand posture; then the excitation plays
+leg stiffness ramped to 1 over 1 s and read back (each joint at least ``min_stiffness``);
+the stand posture; then the excitation plays
 (``angleInterpolation``) while the script samples ALMemory every 10 ms — per leg joint its
 encoder, its command (the DCM's actuator value), its current and temperature, and the FSRs —
 and aborts, stiffness ramped off (never ``rest``: the legs would fold onto the stand), when a
@@ -51,13 +52,15 @@ KEYS: Final = (
     *c.FSR_KEYS,
 )
 #: The stand's limits (docs/sysid.md): the feet's load at most [N]; start at most [deg C]
-#: and abort above [deg C]; a joint lagging its command by more [rad] for longer [s].
+#: and abort above [deg C]; a joint lagging its command by more [rad] for longer [s]; every
+#: leg joint at least this stiff after the ramp [0-1].
 STAND_LIMITS: Final = {
     "max_stand_load": 10.0,
     "start_temperature": 55.0,
     "abort_temperature": 70.0,
     "max_lag": 0.35,
     "max_lag_time": 0.3,
+    "min_stiffness": 0.9,
 }
 
 
@@ -158,6 +161,7 @@ def main():
         saved = guard.quiet(life, motion)
         moved = True
         motion.stiffnessInterpolation(names, 1.0, 1.0)
+        guard.check_stiffness(memory, names, limits["min_stiffness"])
         first = [[a] for a in ex["initialPosture"]]
         motion.angleInterpolation(names, first, [[TRANSITION]] * len(names), True)
         running, stop = play(names, ex["angleLists"], ex["timeLists"])

@@ -147,6 +147,19 @@ def check_temperatures(memory, limits, hottest):
             )
 
 
+def check_stiffness(memory, names, least):
+    # type: (Any, List[str], float) -> None
+    """Every joint of ``names`` at least ``least`` stiff (the DCM's hardness actuator, 0-1)
+    after a stiffness ramp; raises :class:`Abort` (the robot is already stiff elsewhere)."""
+    keys = tuple("Device/SubDeviceList/%s/Hardness/Actuator/Value" % n for n in names)
+    for name, value in zip(names, read_values(memory, keys)):
+        if value < least:
+            raise Abort(
+                "%s's stiffness is %.2f after the ramp (at least %.2f): is its "
+                "motor board answering?" % (name, value, least)
+            )
+
+
 def preflight_stand(memory, limits):
     # type: (Any, Dict[str, float]) -> None
     """Battery and leg-joint temperatures, and the robot on a stand (or held): its feet carry
