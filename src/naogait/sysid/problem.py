@@ -12,13 +12,20 @@ from collections.abc import Callable
 from types import MappingProxyType
 from typing import Any, Final
 
+import mujoco
 import numpy as np
 
 from naogait.errors import DependencyError
 from naogait.model import constants as c
 from naogait.model.actuation import ServoParams
 from naogait.model.profile import RANGES, JointServo
-from naogait.sysid.stand import actuator_columns, initial_qpos, servo_controls, stand_spec
+from naogait.sysid.stand import (
+    actuator_columns,
+    delayed,
+    initial_qpos,
+    servo_controls,
+    stand_spec,
+)
 
 #: The recordings' sample period (the DCM cycle) [s].
 TICK: Final = 0.01
@@ -112,16 +119,14 @@ class Problem:
         self.servo = servo
 
     def residual_fn(self, ticks: int) -> Any:
-        import mujoco
-
         sysid = toolbox()
 
         spec = stand_spec(self.servo, self.joint)
         model = spec.compile()
-        cmd = np.concatenate([np.repeat(self.q_cmd[:1], ticks, axis=0), self.q_cmd])[: len(self.t)]
-        _, acts = _motor_joints(model)
+        cmd = delayed(self.q_cmd, ticks)
+        joints, acts = actuator_columns(model)
         control = np.zeros((len(self.t), model.nu))
-        control[:, acts[1]] = cmd[:, acts[0]]
+        control[:, acts] = cmd[:, joints]
         data = mujoco.MjData(model)
         rest = self.q_meas[: max(1, round(MARGIN[0] / TICK) - 1)].mean(axis=0)  # at rest: the
         state0 = sysid.create_initial_state(  # encoders' noise averaged out
@@ -132,12 +137,6 @@ class Problem:
         seq = sysid.ModelSequences(self.joint, spec, "stand", state0,
                                    sysid.TimeSeries(self.t, control), sensors)  # fmt: skip
         return sysid.build_residual_fn(models_sequences=[seq], custom_rollout=rollout, n_threads=2)
-
-
-def _motor_joints(model: Any) -> tuple[list[int], tuple[np.ndarray, np.ndarray]]:
-
-    joints, acts = actuator_columns(model)
-    return list(joints), (joints, acts)
 
 
 def toolbox() -> Any:

@@ -93,6 +93,11 @@ def initial_qpos(model: mujoco.MjModel, q: np.ndarray) -> np.ndarray:
     return qpos
 
 
+def delayed(q: np.ndarray, ticks: int) -> np.ndarray:
+    """Samples ``q`` (N, ...) acting ``ticks`` samples late (the first held meanwhile)."""
+    return np.concatenate([np.repeat(q[:1], ticks, axis=0), q])[: len(q)]
+
+
 def resample(t: np.ndarray, values: np.ndarray, step: float) -> tuple[np.ndarray, np.ndarray]:
     """``values`` (N, ...) sampled at ``t`` [s] linearly interpolated at ``step`` [s] from
     t[0] to t[-1]: the times and the values."""
@@ -107,6 +112,7 @@ __all__ = [
     "LEG_MOTORS",
     "STAND_HEIGHT",
     "actuator_columns",
+    "delayed",
     "initial_qpos",
     "resample",
     "sensor_name",

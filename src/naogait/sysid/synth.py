@@ -14,7 +14,7 @@ from mujoco import rollout
 from naogait.model import constants as c
 from naogait.model.actuation import ServoParams
 from naogait.model.profile import JointServo
-from naogait.sysid.stand import initial_qpos, resample, stand_controls, stand_spec
+from naogait.sysid.stand import delayed, initial_qpos, resample, stand_controls, stand_spec
 
 #: The V5's joint encoders: 12-bit magnetic rotary encoders, 2 pi / 4096 [rad] a count.
 QUANTUM: Final = 2 * np.pi / 4096
@@ -37,8 +37,7 @@ def synthesize(
     the commands acting ``latency_ticks`` late, each reading with Gaussian ``noise`` [rad]
     and rounded to ``quantum`` [rad] (0: none)."""
     model = stand_spec(servo, _ENCODED).compile()
-    delayed = np.concatenate([np.repeat(q_cmd[:1], latency_ticks, axis=0), q_cmd])[: len(t)]
-    fine_t, fine_q = resample(t, delayed, model.opt.timestep)
+    fine_t, fine_q = resample(t, delayed(q_cmd, latency_ticks), model.opt.timestep)
     ctrl = stand_controls(model, fine_t, fine_q)
     data = mujoco.MjData(model)
     data.qpos[:] = initial_qpos(model, q_cmd[0])
