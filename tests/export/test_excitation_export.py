@@ -113,6 +113,7 @@ def test_export_misuse_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture
         (["--excitation", "LKneePitch,LKneePitch"], "distinct"),
         (["fast", "--excitation", "legs"], "GAIT"),
         (["--excitation", "legs", "--engine"], "--engine"),
+        (["--excitation", "legs", "--velocity", "0.1,0,0"], "--velocity"),
     ):
         assert main(["export", *args, "--naoqi", out]) == 2
         err = capsys.readouterr().err

@@ -142,6 +142,10 @@ def _settings(cfg: SimConfig) -> dict[str, str]:
     }
 
 
+#: The options only --engine takes.
+ENGINE_ONLY = ("velocity", "duration", "commands", "to", "engine_config")
+
+
 def _run_excitation(args: argparse.Namespace) -> int:
     """``export --excitation JOINTS``: the stand identification folder."""
     from naogait.cli.sysid_cmd import joints_arg
@@ -158,6 +162,7 @@ def _run_excitation(args: argparse.Namespace) -> int:
             ("--no-sim-check", args.no_sim_check),
             ("--arm-swing", args.arm_swing != 0.0),
             ("--robot-profile", args.robot_profile),
+            *((f"--{n.replace('_', '-')}", getattr(args, n) is not None) for n in ENGINE_ONLY),
         )
         if bad
     ]
@@ -176,9 +181,8 @@ def _run_excitation(args: argparse.Namespace) -> int:
 
 def _engine_misuse(args: argparse.Namespace) -> None:
     """One line for the options that do not go with (or need) --engine."""
-    engine_only = ("velocity", "duration", "commands", "to", "engine_config")
     if not args.engine:
-        given = [f"--{n.replace('_', '-')}" for n in engine_only if getattr(args, n) is not None]
+        given = [f"--{n.replace('_', '-')}" for n in ENGINE_ONLY if getattr(args, n) is not None]
         if given:
             raise UsageError(f"export: {', '.join(given)} go with --engine")
         if not args.gait:
