@@ -32,7 +32,7 @@ def test_a_short_turning_walk_reaches_its_target() -> None:
     w = walks([WalkCommand(to=(0.3, 0.1, math.radians(30.0)))], cfg=CLOSED, threads=1)[0]
     _assert_reached(w, cm=1.0, deg=2.0)
     s = walk_summary(w)
-    assert s["target"] == {"x_m": 0.3, "y_m": 0.1, "yaw_deg": 30.0}
+    assert s["target"] == {"x_m": 0.3, "y_m": 0.1, "yaw_rad": round(math.radians(30.0), 5)}
     assert s["planned_final"] == s["target"]  # the plan lands exactly (x_pini = 0)
     assert set(s["delta_w_mm"]) == {"right", "left"}  # type: ignore[arg-type]
 

@@ -184,12 +184,12 @@ def _pose(p: np.ndarray) -> dict[str, float]:
     return {
         "x_m": round(float(p[0]), 4),
         "y_m": round(float(p[1]), 4),
-        "yaw_deg": round(math.degrees(math.remainder(float(p[2]), 2 * math.pi)), 2),
+        "yaw_rad": round(math.remainder(float(p[2]), 2 * math.pi), 5),
     }
 
 
 def walk_summary(w: Walk) -> dict[str, object]:
-    """The JSON summary of a walk (docs/gait.md, "naogait walk")."""
+    """The JSON summary of a walk (docs/gait.md, "naogait walk"): SI, angles in radians."""
     r = w.run
     dist, dyaw = w.error
     g = w.geometry
@@ -199,24 +199,24 @@ def walk_summary(w: Walk) -> dict[str, object]:
         "planned_final": _pose(w.planned_final),
         "sim_final": _pose(w.sim_final),
         "error_m": round(dist, 4),
-        "error_deg": round(math.degrees(dyaw), 2),
+        "error_rad": round(dyaw, 5),
         "fell": r.sim.fell,
         "t_fall_s": round(r.sim.t_fall, 3) if r.sim.fell else None,
         "steps": w.plan.ns,
         "duration_s": round(w.plan.duration, 3),
         "speed_m_s": round(math.hypot(*w.planned_final[:2]) / w.plan.duration, 4),
-        "turn_rate_deg_s": round(math.degrees(abs(w.planned_final[2])) / w.plan.duration, 2),
+        "turn_rate_rad_s": round(abs(w.planned_final[2]) / w.plan.duration, 5),
         "delta_w_mm": {k: round(v * 1e3, 2) for k, v in r.contact.delta_w.items()},
         "delta_w_model_mm": {k: round(v * 1e3, 2) for k, v in r.model.delta_w.items()},
         "floor": {
-            "slope_deg": round(math.degrees(w.plan.floor.slope), 3),
-            "direction_deg": round(math.degrees(w.plan.floor.direction), 3),
+            "slope_rad": round(w.plan.floor.slope, 6),
+            "direction_rad": round(w.plan.floor.direction, 6),
         },
         "largest_step": {
             "forward_m": round(float(g.forward.max()), 4),
             "backward_m": round(float(max(0.0, -g.forward.min())), 4),
             "separation_m": round(float(g.separation.max()), 4),
-            "turn_deg": round(math.degrees(float(np.abs(g.turn).max())), 2),
+            "turn_rad": round(float(np.abs(g.turn).max()), 5),
             "sole_clearance_mm": round(float(g.clearance.min()) * 1e3, 1),
         },
         "limit_violations": [str(v) for v in r.joints.violations],

@@ -142,3 +142,31 @@ def test_console_script_reports_a_broken_environment_in_one_line() -> None:
     lines = run.stderr.strip().splitlines()
     assert len(lines) == 1 and "MUJOCO_GL=no-such-backend" in lines[0]
     assert "Traceback" not in run.stderr
+
+
+def _keys(x: object) -> set[str]:
+    if isinstance(x, dict):
+        return set(x) | {k for v in x.values() for k in _keys(v)}
+    if isinstance(x, list):
+        return {k for v in x for k in _keys(v)}
+    return set()
+
+
+def test_json_outputs_are_labelled_and_in_radians(capsys: pytest.CaptureFixture[str]) -> None:
+    """Every simulating verb's JSON says how it simulated (run, naogait's version, the model's
+    digest) and carries angles in radians (no ``_deg`` key)."""
+    from naogait.version import __version__
+
+    for argv in (
+        ["simulate", "elementary", "--json"],
+        ["walk", "--velocity", "0.05,0,10", "--duration", "2", "--json"],
+        ["gait", "aldebaran", "--json"],
+        ["joints", "aldebaran", "--json"],
+        ["zmp", "aldebaran", "--json"],
+    ):
+        code, out, _ = _run(capsys, *argv)
+        info = json.loads(out)
+        assert code == 0 and not {k for k in _keys(info) if k.endswith("_deg")}, argv
+        if argv[0] in ("simulate", "walk"):  # the others plan, simulate nothing
+            assert info["naogait"] == __version__ and info["run"] == "open loop"
+            assert len(info["model_digest"]) == 16

@@ -484,14 +484,14 @@ def test_compare_ranks_falls_last_and_matches_the_thesis_on_parameters() -> None
         {
             "gait": "fell",
             "fell": True,
-            "fall_time_s": 1.0,
+            "t_fall_s": 1.0,
             "delta_w_sim_R_mm": 20.0,
             "delta_w_sim_L_mm": 20.0,
         },
         {
             "gait": "walked",
             "fell": False,
-            "fall_time_s": None,
+            "t_fall_s": None,
             "delta_w_sim_R_mm": 45.0,
             "delta_w_sim_L_mm": 45.0,
         },

@@ -64,4 +64,4 @@ def test_summary_of_a_walk_that_falls_at_once_has_no_nan() -> None:
     at_once = dataclasses.replace(g.sim, fell=True, t_fall=float(g.sim.t[0]))
     text = to_json(sim_summary(at_once, zmp_rms_from_model(at_once, g.dynamics)))
     assert "NaN" not in text and "Infinity" not in text
-    assert json.loads(text)["fall_time_s"] == float(g.sim.t[0])
+    assert json.loads(text)["t_fall_s"] == float(g.sim.t[0])

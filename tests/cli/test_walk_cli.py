@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import pytest
@@ -18,11 +19,12 @@ def test_walk_to_a_pose_writes_a_plan_every_verb_reads(
     assert main(cmd) == 0
     info = json.loads(capsys.readouterr().out)
     for key in ("target", "planned_final", "sim_final"):
-        assert set(info[key]) == {"x_m", "y_m", "yaw_deg"}
-    assert info["target"] == {"x_m": 0.2, "y_m": -0.1, "yaw_deg": -20.0}
+        assert set(info[key]) == {"x_m", "y_m", "yaw_rad"}
+    assert info["target"] == {"x_m": 0.2, "y_m": -0.1, "yaw_rad": round(math.radians(-20.0), 5)}
     assert info["fell"] is False and info["steps"] >= 4 and info["duration_s"] > 0
     assert set(info["delta_w_mm"]) == {"right", "left"}
-    assert info["error_m"] < 0.02 and info["error_deg"] < 2.0  # closed loop, pure-PD servos
+    # closed loop, pure-PD servos
+    assert info["error_m"] < 0.02 and info["error_rad"] < math.radians(2.0)
     assert json.loads((out / "walk.json").read_text()) == info
     assert (out / "walk.png").stat().st_size > 10_000
     plan = out / "plan.toml"

@@ -133,7 +133,7 @@ def test_a_sloped_walk_needs_its_slope_confirmed(
     assert main([*cmd, "--slope", "4", "--force"]) == 0
     manifest = json.loads((out / "manifest.json").read_text())
     assert not any("floor rising" in f for f in manifest["forced"])
-    assert abs(manifest["floor"]["slope_deg"] - 4.0) < 1e-9
+    assert abs(manifest["floor"]["slope_rad"] - math.radians(4.0)) < 1e-12
     walk = json.loads((out / "walk.json").read_text())
     # StandInit leans 5.7 deg forward; an uphill floor turns the standing robot back by 4 deg
     flat = standing_angles(Floor())

@@ -12,10 +12,11 @@ import pytest
 from naogait.cli.main import main
 from naogait.engine.motion import straight
 from naogait.engine.params import EngineParams
-from naogait.report.compare import text_table, verdict
+from naogait.report.columns import text_tables
 from naogait.report.compare_html import html_report
 from naogait.report.engine_row import PLANNED_ONLY
 from naogait.report.main_job import compare
+from naogait.report.verdict import verdict
 
 
 def test_the_engine_row_beside_a_gait() -> None:
@@ -28,9 +29,12 @@ def test_the_engine_row_beside_a_gait() -> None:
     assert not eng["fell"] and eng["distance_m"] > 0.1  # type: ignore[operator]
     assert eng["speed_m_s"] == pytest.approx(eng["distance_m"] / 10.5)  # type: ignore[operator]
     assert eng["energy_per_m_j"] == pytest.approx(eng["energy_j"] / eng["distance_m"])  # type: ignore[operator]
-    line = text_table(c.rows).splitlines()[-1]
-    assert line.startswith("engine 0.07") and line.split()[2:4] == ["engine", "-"]
-    assert "survival" not in text_table(c.rows)  # no trials, no column
+    walk = text_tables(c.rows).split("\n\n")[0].splitlines()  # the walk's table first
+    assert walk[0] == "The walk" and walk[-1].startswith("engine 0.07")
+    assert walk[-1].split()[2:4] == ["engine", "online"]  # simulated as, generator
+    stability = text_tables(c.rows).split("\n\n")[1].splitlines()
+    assert stability[-1].split()[2] == "-"  # no plan: no delta_w* of its own
+    assert "survival" not in text_tables(c.rows)  # no trials, no column
     assert "energy per metre walked" in verdict(c.rows)
     assert "online walk engine" in c.explanation
     page = html_report(c.runs, c.rows, c.robustness)
@@ -54,7 +58,7 @@ def test_compare_engine_misuse_is_one_line(
     assert not (tmp_path / "r").exists()
 
 
-def test_the_text_table_has_survival_with_its_interval() -> None:
+def test_the_text_tables_have_survival_with_its_interval() -> None:
     rows = [
         {"gait": "a", "run": "open loop", "thesis_F_eR_F_eL_mm": None, "fell": False,
          "distance_m": 1.0, "speed_m_s": 0.1, "energy_j": 80.0, "charge_a_s": 160.0,
@@ -62,5 +66,7 @@ def test_the_text_table_has_survival_with_its_interval() -> None:
          "delta_w_sim_L_mm": 61.0, "delta_w_naoqisim_R_mm": 45.0, "delta_w_naoqisim_L_mm": 46.0,
          "survival_rate": 0.77, "survival_ci95": (0.705, 0.825)},
     ]  # fmt: skip
-    head, line = text_table(rows).splitlines()  # type: ignore[arg-type]
-    assert "survival % (95 % CI)" in head and "77.0 (70.5-82.5)" in line and "open loop" in line
+    tables = text_tables(rows).split("\n\n")  # type: ignore[arg-type]
+    robust = next(t for t in tables if t.startswith("Robustness")).splitlines()
+    assert "survival [% (95 % CI)]" in robust[1] and robust[2].split()[1:] == ["77", "(70-82)"]
+    assert "open loop" in tables[0]

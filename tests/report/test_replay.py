@@ -1,9 +1,9 @@
 """The 3D replay's data and file: poses from MuJoCo's kinematics equal the simulation's own
-records, the page is self-contained and small enough. Tolerances: float32 storage (1e-5 m)."""
+records, the page is self-contained and small enough. Tolerances: the packed frames' step
+(1e-4 m: 0.05 mm at most)."""
 
 from __future__ import annotations
 
-import base64
 import json
 import re
 from pathlib import Path
@@ -13,12 +13,13 @@ import pytest
 
 from naogait.cli.main import main
 from naogait.pipeline import run
+from naogait.report.packing import unpack_frames
 from naogait.report.replay import replay_data
 from naogait.report.replay_html import replay_page, three_version
 
 
-def _floats(text: str) -> np.ndarray:
-    return np.frombuffer(base64.b64decode(text), dtype="<f4").astype(float)
+def _floats(packed: dict[str, object]) -> np.ndarray:
+    return unpack_frames(packed).ravel()
 
 
 @pytest.fixture(scope="module")
@@ -36,7 +37,7 @@ def test_poses_are_the_simulated_and_planned_ones(walk) -> None:  # type: ignore
     names = {g["name"] for g in d["geoms"]}
     assert {"torso_geom", "head_geom", "l_sole_geom", "r_sole_geom"} <= names
     torso = next(g["b"] for g in d["geoms"] if g["name"] == "torso_geom")
-    np.testing.assert_allclose(poses[:, torso, :3], r.torso_pos[k], atol=1e-5)
+    np.testing.assert_allclose(poses[:, torso, :3], r.torso_pos[k], atol=5.001e-5)
     # a sole body: MuJoCo's FK of (torso pose, joint angles) lands on the recorded sole
     sole = next(g["b"] for g in d["geoms"] if g["name"] == "l_sole_geom")
     geom = next(g for g in d["geoms"] if g["name"] == "l_sole_geom")
@@ -44,7 +45,7 @@ def test_poses_are_the_simulated_and_planned_ones(walk) -> None:  # type: ignore
     ghost = _floats(d["ghost"]).reshape(poses.shape)
     jt = walk.joints
     kp = np.abs(jt.t[None, :] - t[:, None]).argmin(axis=1)
-    np.testing.assert_allclose(ghost[:, torso, :3], jt.T_world_torso[kp, :3, 3], atol=1e-5)
+    np.testing.assert_allclose(ghost[:, torso, :3], jt.T_world_torso[kp, :3, 3], atol=5.001e-5)
     assert len(d["footprints"]) == len(walk.traj.footprints)
     counts = np.array(d["support_count"])
     assert counts.max() <= d["support_max"] == 24  # the hull of two soles' 12 contact points
@@ -57,7 +58,7 @@ def test_poses_are_the_simulated_and_planned_ones(walk) -> None:  # type: ignore
 def test_page_is_self_contained_and_small(walk, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     page = replay_page([replay_data(walk)])
     size = len(page.encode())
-    assert size <= 5e6, size  # a 14.5-s walk: 1.8 MB measured (goal <= 5 MB per 15 s)
+    assert size <= 450_000, size  # a 14.5-s walk: 400 KB measured (was 1.8 MB: docs/replay.md)
     assert not re.search(r"<(script|link|img)[^>]+(src|href)=", page)  # nothing fetched
     assert three_version() == "three@0.160.0"
     data = page.split('id="naogait-replay-data">', 1)[1].split("</script>", 1)[0]
@@ -84,7 +85,8 @@ def test_a_fall_is_marked() -> None:
 def test_cli_replay_and_bad_paths(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     out = tmp_path / "r.html"
     assert main(["simulate", "elementary", "--replay", str(out)]) == 0
-    assert out.stat().st_size > 700_000 and "naogait-replay-data" in out.read_text()
+    text = out.read_text()  # three.js inside, compressed (~220 KB)
+    assert out.stat().st_size > 200_000 and "naogait-replay-src" in text
     walk = tmp_path / "w.html"
     assert main(["walk", "--velocity", "0.05,0,10", "--duration", "2", "--replay", str(walk)]) == 0
     assert "double-support walk" in walk.read_text()
@@ -101,7 +103,7 @@ def test_cli_replay_and_bad_paths(capsys: pytest.CaptureFixture[str], tmp_path: 
 def test_an_engine_walk_replays_with_its_footprints_taken_and_first_planned(
     tmp_path: Path,
 ) -> None:
-    """Frames at 50 Hz of the engine's simulated walk; its footprints are the steps it took,
+    """Frames at 25 Hz of the engine's simulated walk; its footprints are the steps it took,
     at its support exchanges; the planned ones are its core's walked alone (no feedback),
     which for a forward command are the nominal strides (exact)."""
     from naogait.engine.motion import straight
@@ -112,7 +114,7 @@ def test_an_engine_walk_replays_with_its_footprints_taken_and_first_planned(
     r = run_engine(straight(0.1), 4.0, record=True)
     d = engine_replay_data(r, "engine")
     e = r.motion.engines[0]
-    assert d["frames"] == 201 and d["ghost"] is None and not d["fell"]
+    assert d["frames"] == 101 and d["ghost"] is None and not d["fell"]
     assert [p["t"] for p in d["footprints"]] == [round(t, 3) for t in e.exchanges]
     planned = d["planned_footprints"]
     assert len(e.steps) >= 6 and len(planned) >= 6  # measured 13 taken (catching), 8 planned

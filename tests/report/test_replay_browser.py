@@ -91,3 +91,53 @@ def test_report_replay_in_chromium(tmp_path: Path) -> None:
     assert changed.mean() > 0.005  # the robot moved: measured about 2 % of the view changes
     assert _robot_pixels(shot1) > 2000 and _robot_pixels(shot2) > 2000
     assert fall.startswith("fell at t = ")
+
+
+@pytest.mark.slow
+def test_report_folder_in_chromium(tmp_path: Path) -> None:
+    """The summary and a gait card from disk: the verdict above the replay, which plays from
+    the shared script; no table (nor the page) wider than a 1280-px window; a heading sorts
+    its table; the card's figures load. Screenshots: build/test-artifacts/report_*.png."""
+    playwright = pytest.importorskip("playwright.sync_api")
+    exe = _chromium()
+    from naogait.report.main_job import compare, write_comparison
+
+    write_comparison(compare(["aldebaran", "fast"], trials=4, pushes=False), tmp_path)
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    errors: list[str] = []
+    requests: list[str] = []
+    wide = "[...document.querySelectorAll('table')].filter(t => t.getBoundingClientRect().right > innerWidth + 1).length + (document.documentElement.scrollWidth > innerWidth ? 100 : 0)"  # noqa: E501
+    with playwright.sync_playwright() as p:
+        browser = p.chromium.launch(
+            executable_path=exe,
+            args=["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"],
+        )
+        page = browser.new_page(viewport={"width": 1280, "height": 900})
+        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.on("request", lambda r: requests.append(r.url))
+        page.goto((tmp_path / "index.html").as_uri())
+        page.wait_for_function("window.naogaitReplay && window.naogaitReplay.ready")
+        verdict = page.locator("#verdict").bounding_box()
+        canvas = page.locator("#naogait-replay canvas").bounding_box()
+        assert verdict["y"] < canvas["y"]  # the verdict first
+        assert page.locator("table.verdict tbody tr").count() >= 4
+        assert page.evaluate(wide) == 0
+        page.screenshot(path=str(ARTIFACTS / "report_summary.png"), full_page=True)
+        # sort the walk's table by speed, twice: fast first, then last
+        table = page.locator("table.sortable").first
+        head = table.locator("th", has_text="speed")
+        head.click()
+        first = table.locator("tbody tr").first.locator("td").first.inner_text()
+        head.click()
+        again = table.locator("tbody tr").first.locator("td").first.inner_text()
+        assert {first, again} == {"aldebaran", "fast"} and first == "aldebaran"  # slower first
+        page.goto((tmp_path / "gaits" / "fast.html").as_uri())
+        assert page.locator("h1").inner_text() == "fast: gait card"
+        assert page.evaluate("[...document.images].every(i => i.complete && i.naturalWidth > 0)")
+        assert page.evaluate("document.images.length") == 6
+        assert page.evaluate(wide) == 0
+        page.screenshot(path=str(ARTIFACTS / "report_card.png"), full_page=True)
+        browser.close()
+    assert not errors, errors
+    assert all(u.startswith(("file:", "data:", "blob:")) for u in requests), requests

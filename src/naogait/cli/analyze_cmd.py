@@ -6,6 +6,7 @@ import argparse
 
 from naogait.cli.common import (
     add_force,
+    add_json,
     add_sim_args,
     load_recording,
     output_file,
@@ -22,7 +23,7 @@ def add_arguments(a: argparse.ArgumentParser) -> None:
         help="the gait that was played: its steps are used and its simulated walk is overlaid",
     )
     a.add_argument("--plot", metavar="PNG", help="write the figure")
-    a.add_argument("--json", action="store_true", help="print JSON")
+    add_json(a, "the analysis")
     add_force(a)
     add_sim_args(a)
 

@@ -140,6 +140,16 @@ def to_json(obj: Any) -> str:
     return dump(obj)
 
 
+def add_json(p: argparse.ArgumentParser, what: str = "the summary") -> None:
+    """``--json``: one unit per quantity across verbs (docs/report.md)."""
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help=f"print {what} as JSON (SI or the key's unit suffix; angles in radians, where the "
+        "text shows degrees)",
+    )
+
+
 def add_gait_arg(p: argparse.ArgumentParser, name: str = "gait") -> None:
     """The positional GAIT: a preset or a gait/plan file."""
     p.add_argument(name, help=f"preset ({', '.join(PRESETS)}) or a .toml gait or plan file")

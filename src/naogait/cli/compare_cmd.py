@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 from naogait.cli.common import (
     UsageError,
     add_force,
+    add_json,
     add_sim_args,
     add_threads,
     output_dir,
@@ -45,7 +46,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         f"--engine: the command [m/s, m/s, deg/s] (default {DEFAULT_VELOCITY}, the thesis "
         "gaits' speed)",
     )
-    p.add_argument("--json", action="store_true", help="print the table as JSON")
+    add_json(p, "the comparison (table.json)")
     add_force(p)
     add_sim_args(p)
 
@@ -62,8 +63,12 @@ def _engine(args: argparse.Namespace) -> EngineEntry | None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from naogait.report.compare import text_table
-    from naogait.report.main_job import compare, write_comparison
+    from naogait.report.main_job import (
+        compare,
+        comparison_json,
+        comparison_text,
+        write_comparison,
+    )
     from naogait.robustness.report import MAX_TRIALS
 
     if not 0 <= args.trials <= MAX_TRIALS:
@@ -81,9 +86,8 @@ def run(args: argparse.Namespace) -> int:
     )
     write_comparison(result, folder)
     if args.json:
-        print(to_json({"rows": result.rows, "explanation": result.explanation}))
+        print(to_json(comparison_json(result)))
         return 0
-    print(text_table(result.rows))
-    print(result.explanation)
+    print(comparison_text(result))
     print(f"report: {Path(args.out) / 'index.html'}")
     return 0

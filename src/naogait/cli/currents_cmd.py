@@ -7,6 +7,7 @@ import argparse
 
 from naogait.cli.common import (
     add_force,
+    add_json,
     add_sim_args,
     load_recording,
     output_file,
@@ -23,7 +24,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="the gait played (preset or .toml): per-step charges and the simulated estimate",
     )
     p.add_argument("--plot", metavar="PNG", help="write the figure")
-    p.add_argument("--json", action="store_true", help="print JSON")
+    add_json(p, "the currents")
     add_force(p)
     add_sim_args(p)
 

@@ -34,8 +34,7 @@ def run(args: argparse.Namespace) -> int:
     from naogait.model.mjcf import build_mjcf
     from naogait.model.posture import posture
     from naogait.model.urdf import build_urdf
-    from naogait.report.compare import text_table
-    from naogait.report.main_job import compare, write_comparison
+    from naogait.report.main_job import compare, comparison_text, write_comparison
     from naogait.robustness.report import MAX_TRIALS
     from naogait.sim.checks import mdh_vs_mujoco, model_summary
     from naogait.sim.stand import stand
@@ -71,7 +70,6 @@ def run(args: argparse.Namespace) -> int:
     print(f"naogait compare (thesis chapter 7, and the fast gait): {', '.join(DEFAULT_GAITS)}")
     result = compare(DEFAULT_GAITS, trials=args.trials, pushes=not args.no_pushes)
     write_comparison(result, report)
-    print(text_table(result.rows))
-    print(result.explanation)
+    print(comparison_text(result))
     print(f"  report: {Path(args.report) / 'index.html'}")
     return 0

@@ -6,7 +6,7 @@ import argparse
 
 import numpy as np
 
-from naogait.cli.common import add_posture_args, posture_from_args, to_json
+from naogait.cli.common import add_json, add_posture_args, posture_from_args, to_json
 from naogait.model import fk
 from naogait.spatial import rpy
 
@@ -18,7 +18,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         default="right",
         help="support foot whose sole frame is the reference",
     )
-    p.add_argument("--json", action="store_true", help="print JSON (metres, 4x4 matrices)")
+    add_json(p, "the poses (4x4 matrices)")
     add_posture_args(p)
 
 

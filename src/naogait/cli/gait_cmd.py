@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from naogait.cli.common import add_force, add_gait_arg, add_rate, output_file, to_json
+from naogait.cli.common import add_force, add_gait_arg, add_json, add_rate, output_file, to_json
 from naogait.cli.outputs import PLOT_SUFFIXES
 
 
@@ -14,7 +14,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--plot", metavar="PNG", help="write the figure (like thesis Figs. 2.7-2.12)")
     p.add_argument("--csv", metavar="FILE", help="write the sampled poses as CSV (SI units)")
     p.add_argument("--toml", metavar="FILE", help="write the gait back as a TOML file")
-    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_json(p, "the summary")
     add_force(p)
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from naogait.cli.common import add_force, load_recording, output_file, to_json
+from naogait.cli.common import add_force, add_json, load_recording, output_file, to_json
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -28,7 +28,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         action="store_true",
         help="mark the gait as leaving the foot yaw free (elementary gait)",
     )
-    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    add_json(p, "the result")
     add_force(p)
 
 

@@ -8,6 +8,7 @@ import math
 from naogait.cli.common import (
     add_force,
     add_gait_arg,
+    add_json,
     add_rate,
     finite_float,
     output_file,
@@ -29,7 +30,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--csv", metavar="FILE", help="write time + 24 NAOqi joint angles [rad]")
     p.add_argument("--plot", metavar="PNG", help="write the joint/residual figure")
-    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_json(p, "the summary")
     add_force(p)
 
 

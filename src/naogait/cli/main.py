@@ -28,6 +28,7 @@ from naogait.version import __version__
 VERBS: Final = (
     ("demo", "demo_cmd", "run the main job (what `make demo` runs)"),
     ("compare", "compare_cmd", "simulate and compare gaits; write report/index.html"),
+    ("report", "report_cmd", "one gait's card: figures, parameters, limits, pushes, energy"),
     ("model", "model_cmd", "write the MJCF/URDF robot model, print its summary"),
     ("fk", "fk_cmd", "forward kinematics of a posture (support foot, hands, head)"),
     ("gait", "gait_cmd", "sample a gait or plan (preset or TOML file): plot, CSV"),

@@ -4,13 +4,20 @@ from __future__ import annotations
 
 import argparse
 
-from naogait.cli.common import add_force, add_posture_args, output_file, posture_from_args, to_json
+from naogait.cli.common import (
+    add_force,
+    add_json,
+    add_posture_args,
+    output_file,
+    posture_from_args,
+    to_json,
+)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--mjcf", metavar="FILE", help="write the MuJoCo model here")
     p.add_argument("--urdf", metavar="FILE", help="write the URDF (Pinocchio-loadable) here")
-    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_json(p, "the summary")
     add_posture_args(p)
     add_force(p)
 

@@ -10,6 +10,7 @@ import numpy as np
 from naogait.cli.common import (
     UsageError,
     add_force,
+    add_json,
     add_seed,
     add_sim_args,
     add_threads,
@@ -93,7 +94,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         default="optimize",
         help="output directory: new, empty, or an earlier search's (it resumes there)",
     )
-    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    add_json(p, "the result")
     add_force(p)
     add_sim_args(p)
 

@@ -8,6 +8,7 @@ import sys
 from naogait.cli.common import (
     UsageError,
     add_force,
+    add_json,
     add_sim_args,
     add_threads,
     output_dir,
@@ -45,7 +46,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     add_threads(p)
     p.add_argument("--out", metavar="DIR", help="write pushes.json and pushes.png here")
-    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    add_json(p, "the result")
     add_force(p)
     add_sim_args(p)
 
@@ -72,7 +73,9 @@ def run(args: argparse.Namespace) -> int:
     else:
         g = prepare(args.gait)
         b = benchmark(g, cfg, phases, directions, args.duration, args.threads, report)
-    text = to_json(b.summary())
+    from naogait.sim.summary import run_label
+
+    text = to_json(b.summary() | run_label(cfg, "engine" if eng is not None else ""))
     if out is not None:
         from naogait.files import write_atomic
         from naogait.report.figures import save

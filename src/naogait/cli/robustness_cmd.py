@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, Any
 
 from naogait.cli.common import (
     add_force,
+    add_json,
     add_seed,
     add_sim_args,
     add_threads,
@@ -45,7 +46,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help=f"write robustness.json, robustness.png and the finished trials ({TRIALS_FILE}: "
         "an interrupted run resumes from them) here",
     )
-    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    add_json(p, "the result")
     add_force(p)
     add_sim_args(p)
 
@@ -100,9 +101,9 @@ def _report(
     args: argparse.Namespace, rep: RobustnessReport, cfg: SimConfig, out: Path | None = None
 ) -> int:
     from naogait.files import write_atomic
+    from naogait.sim.summary import run_label
 
-    run = "engine" if args.engine else "closed loop" if cfg.controller else "open loop"
-    info = rep.summary() | {"run": run}
+    info = rep.summary() | run_label(cfg, "engine" if args.engine else "")
     text = to_json(info)
     if out is not None:
         write_atomic(out / "robustness.json", text)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import argparse
 
-from naogait.cli.common import add_sim_args, add_threads, sim_config, to_json
+from naogait.cli.common import add_json, add_sim_args, add_threads, sim_config, to_json
 
 
 def add_arguments(s: argparse.ArgumentParser) -> None:
@@ -13,7 +13,7 @@ def add_arguments(s: argparse.ArgumentParser) -> None:
     add_threads(s)
     s.add_argument("--plot", metavar="PNG", help="write the ranking figure")
     s.add_argument("--no-pairs", action="store_true", help="one at a time only")
-    s.add_argument("--json", action="store_true", help="print the result as JSON")
+    add_json(s, "the result")
     add_sim_args(s)
 
 

@@ -7,6 +7,7 @@ import argparse
 from naogait.cli.common import (
     add_force,
     add_gait_arg,
+    add_json,
     add_rate,
     add_replay_arg,
     add_sim_args,
@@ -23,7 +24,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     add_gait_arg(p)
     add_rate(p, "trajectory rate")
     p.add_argument("--out", metavar="DIR", help="write summary.json, series.npz, sim.png here")
-    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_json(p, "the summary")
     p.add_argument("--view", action="store_true", help="open MuJoCo's viewer (needs a display)")
     p.add_argument(
         "--video",

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import argparse
 
-from naogait.cli.common import add_posture_args, finite_float, posture_from_args, to_json
+from naogait.cli.common import add_json, add_posture_args, finite_float, posture_from_args, to_json
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--duration", type=finite_float, default=5.0, help="simulated time [s] (up to 600)"
     )
-    p.add_argument("--json", action="store_true", help="print JSON (angles in rad)")
+    add_json(p, "the result")
     add_posture_args(p)
 
 

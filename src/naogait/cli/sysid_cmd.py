@@ -8,7 +8,7 @@ from __future__ import annotations
 import argparse
 import math
 
-from naogait.cli.common import UsageError, add_force, load_recording, output_file, to_json
+from naogait.cli.common import UsageError, add_force, add_json, load_recording, output_file, to_json
 from naogait.cli.outputs import PLOT_SUFFIXES
 
 
@@ -45,7 +45,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         help="fit the armature too (held at the motor's nominal value by default: on a stand "
         "it trades with kp, damping and the torque limit; docs/sysid.md)",
     )
-    p.add_argument("--json", action="store_true", help="print the fit as JSON")
+    add_json(p, "the fit")
     add_force(p)
 
 

@@ -10,6 +10,7 @@ import math
 from naogait.cli.common import (
     UsageError,
     add_force,
+    add_json,
     add_replay_arg,
     add_sim_args,
     add_threads,
@@ -73,7 +74,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--engine-config", metavar="TOML", help="--engine: the engine's parameters (docs/engine.md)"
     )
     p.add_argument("--out", metavar="DIR", help="write plan.toml, walk.json and walk.png here")
-    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_json(p, "the summary")
     add_replay_arg(p)
     add_threads(p)
     add_force(p)
@@ -104,7 +105,9 @@ def run(args: argparse.Namespace) -> int:
     out = output_dir(args.out, args.force, "--out") if args.out else None
     replay = check_replay_path(args.replay, args.force) if args.replay else None
     w = walk(args.gait, to, velocity, args.duration, floor, cfg)
-    info = walk_summary(w)
+    from naogait.sim.summary import run_label
+
+    info = walk_summary(w) | run_label(cfg)
     text = to_json(info)
     if out is not None:
         from naogait.report.figures import save
@@ -127,8 +130,9 @@ def run(args: argparse.Namespace) -> int:
         state = f"FELL at {w.run.sim.t_fall:.2f} s" if w.run.sim.fell else "no fall"
         print(
             f"{info['steps']} steps in {info['duration_s']} s; target ({t['x_m']}, {t['y_m']} m, "  # type: ignore[index]
-            f"{t['yaw_deg']} deg), reached ({s['x_m']}, {s['y_m']} m, {s['yaw_deg']} deg): "  # type: ignore[index]
-            f"{info['error_m'] * 100:.1f} cm and {info['error_deg']:.1f} deg off; {state}"  # type: ignore[operator]
+            f"{math.degrees(t['yaw_rad']):.1f} deg), reached ({s['x_m']}, {s['y_m']} m, "  # type: ignore[index]
+            f"{math.degrees(s['yaw_rad']):.1f} deg): {info['error_m'] * 100:.1f} cm and "  # type: ignore[index, operator]
+            f"{math.degrees(info['error_rad']):.1f} deg off; {state}"  # type: ignore[arg-type]
         )
     if replay is not None:
         print(f"wrote {write_replay(replay, [w.run], cfg)}")
@@ -160,7 +164,10 @@ def _run_suite(args: argparse.Namespace) -> int:
             for n, w in zip(SUITE, results, strict=True)
         ]
         write_replay(replay, named, cfg)
-    info = {name: walk_summary(w) for name, w in zip(SUITE, results, strict=True)}
+    from naogait.sim.summary import run_label
+
+    label = run_label(cfg)
+    info = {name: walk_summary(w) | label for name, w in zip(SUITE, results, strict=True)}
     text = to_json(info)
     if out is not None:
         from naogait.report.figures import save
@@ -182,7 +189,7 @@ def _run_suite(args: argparse.Namespace) -> int:
         dw = s["delta_w_mm"]
         print(
             f"{name:32s} {'yes' if s['fell'] else 'no':>5s} {s['error_m'] * 100:6.1f}cm "  # type: ignore[operator]
-            f"{s['error_deg']:6.1f}° {s['steps']:5d} {s['duration_s']:5.1f}s "
+            f"{math.degrees(s['error_rad']):6.1f}° {s['steps']:5d} {s['duration_s']:5.1f}s "  # type: ignore[arg-type]
             f"{s['speed_m_s']:6.3f}m/s {dw['right']:5.1f}/{dw['left']:5.1f}mm"  # type: ignore[index]
         )
     if replay is not None:
@@ -217,9 +224,11 @@ def _run_engine(args: argparse.Namespace) -> int:
 
         page = replay_page([engine_replay_data(r, "engine walk", cfg)], "naogait engine replay")
         print(f"wrote {write_atomic(replay, page)}", file=sys.stderr if args.json else sys.stdout)
-    info = w.summary()
+    from naogait.sim.summary import run_label
+
+    info = w.summary() | run_label(cfg, "engine")
     if goal is not None:
-        info["goal"] = {"x_m": goal[0], "y_m": goal[1], "yaw_deg": math.degrees(goal[2])}
+        info["goal"] = {"x_m": goal[0], "y_m": goal[1], "yaw_rad": goal[2]}
     text = to_json(info)
     if out is not None:
         write_dir(out)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from naogait.cli.common import add_force, add_gait_arg, add_rate, output_file, to_json
+from naogait.cli.common import add_force, add_gait_arg, add_json, add_rate, output_file, to_json
 from naogait.cli.outputs import PLOT_SUFFIXES
 
 
@@ -12,7 +12,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     add_gait_arg(p)
     add_rate(p)
     p.add_argument("--plot", metavar="PNG", help="write the ZMP/torque/margin figure")
-    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    add_json(p, "the summary")
     add_force(p)
 
 

@@ -192,7 +192,7 @@ def export_engine(
         "mode": "engine",
         "sdk": sdk,
         "duration_s": float(duration),
-        "floor": {"slope_deg": 0.0, "direction_deg": 0.0},
+        "floor": {"slope_rad": 0.0, "direction_rad": 0.0},
         "forced": list(forced or []),
         **dict(info or {}),
     }

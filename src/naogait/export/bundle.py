@@ -11,7 +11,6 @@ from __future__ import annotations
 import hashlib
 import inspect
 import json
-import math
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -94,8 +93,8 @@ def export(
         "samples": len(jt.t),
         "duration_s": float(jt.t[-1] - jt.t[0]),
         "floor": {
-            "slope_deg": math.degrees(jt.floor.slope),
-            "direction_deg": math.degrees(jt.floor.direction),
+            "slope_rad": jt.floor.slope,
+            "direction_rad": jt.floor.direction,
         },
         "forced": list(forced or []),
         **dict(info or {}),

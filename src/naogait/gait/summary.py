@@ -46,11 +46,11 @@ def gait_summary(traj: GaitTrajectory, name: str) -> dict[str, object]:
         "final_pose": {
             "x_m": float(end[0] - start[0]),
             "y_m": float(end[1] - start[1]),
-            "yaw_deg": float(np.degrees(end[2] - start[2])),
+            "yaw_rad": float(end[2] - start[2]),
         },
         "floor": {
-            "slope_deg": float(np.degrees(plan.floor.slope)),
-            "direction_deg": float(np.degrees(plan.floor.direction)),
+            "slope_rad": float(plan.floor.slope),
+            "direction_rad": float(plan.floor.direction),
         },
         "samples": len(traj.t),
         "footprints": [
@@ -58,7 +58,7 @@ def gait_summary(traj: GaitTrajectory, name: str) -> dict[str, object]:
                 "side": f.side,
                 "x_m": f.x,
                 "y_m": f.y,
-                "yaw_deg": float(np.degrees(f.yaw)),
+                "yaw_rad": float(f.yaw),
                 "t_s": f.t,
             }
             for f in traj.footprints

@@ -81,7 +81,8 @@ def table(runs: list[GaitRun], cfg: SimConfig | None = None) -> list[dict[str, o
             "sole": (cfg or SimConfig()).sole,
             "run": "closed loop" if (cfg or SimConfig()).controller is not None else "open loop",
             "fell": r.fell,
-            "fall_time_s": r.t_fall if r.fell else None,
+            "t_fall_s": r.t_fall if r.fell else None,
+            "duration_s": float(r.t[-1]),
             "distance_m": r.distance,
             "speed_m_s": r.speed,
             "lateral_deviation_mm": r.lateral_deviation * 1e3,
@@ -109,7 +110,7 @@ def ordering(rows: list[dict[str, object]], key: str) -> list[str]:
     def score(r: dict[str, object]) -> tuple[float, float]:
         simulated = key != "delta_w_model"
         if simulated and r["fell"]:
-            return (1.0, -float(r["fall_time_s"]))  # type: ignore[arg-type]
+            return (1.0, -float(r["t_fall_s"]))  # type: ignore[arg-type]
         mean = float(r[f"{key}_R_mm"]) + float(r[f"{key}_L_mm"])  # type: ignore[arg-type]
         return (0.0, mean)
 
@@ -120,10 +121,9 @@ def ordering(rows: list[dict[str, object]], key: str) -> list[str]:
 THESIS_ORDER = ["aldebaran", "double-support", "optimized"]
 
 
-def explanation(rows: list[dict[str, object]]) -> str:
-    """The measured orderings by each ZMP, compared with the thesis's (which it computed from
-    Webots's FSRs), and what separates the figures."""
-    parts = []
+def orderings(rows: list[dict[str, object]]) -> list[str]:
+    """Least to most stable by each ZMP, one line each, said against the thesis's ordering."""
+    lines = []
     as_thesis = {str(r["gait"]): r["thesis_gait"] for r in rows if r.get("thesis_gait")}
     for key, (_, what) in SOURCES.items():
         order = ordering(rows, key)
@@ -131,8 +131,20 @@ def explanation(rows: list[dict[str, object]]) -> str:
         if set(THESIS_ORDER) <= set(as_thesis.values()):
             same = [str(as_thesis[n]) for n in order if n in as_thesis] == THESIS_ORDER
             agree = " (the thesis's ordering)" if same else " (not the thesis's ordering)"
-        parts.append(f"by {what}: {' > '.join(order)}{agree}")
-    text = ["Least to most stable, " + "; ".join(parts) + "."]
+        lines.append(f"by {what}: {' > '.join(order)}{agree}")
+    return lines
+
+
+def explanation(rows: list[dict[str, object]]) -> str:
+    """The measured orderings by each ZMP, compared with the thesis's (which it computed from
+    Webots's FSRs), and what separates the figures: :func:`findings` in one paragraph."""
+    return " ".join(["Least to most stable, " + "; ".join(orderings(rows)) + ".", *findings(rows)])
+
+
+def findings(rows: list[dict[str, object]]) -> list[str]:
+    """What separates the figures, one short paragraph each (the orderings aside)."""
+    text: list[str] = []
+    as_thesis = {str(r["gait"]): r["thesis_gait"] for r in rows if r.get("thesis_gait")}
     if as_thesis:
         text.append(
             "The thesis's Table 7.3 (aldebaran > double-support > optimized) was computed from "
@@ -147,7 +159,7 @@ def explanation(rows: list[dict[str, object]]) -> str:
         text.append(
             "These walks were simulated with pure PD servos, without the torque feedforward: "
             "the servos sag under load (tau / kp), so each swing foot lands early and tilted "
-            "and the walks depart from their plans (zmp_sim_vs_model_rms_mm)."
+            "and the walks depart from their plans (the checks' contact vs model ZMP)."
         )
     over = [
         f"{r['gait']} ({', '.join(str(x) for x in r['servo_torque_over_limit'])})"  # type: ignore[attr-defined]
@@ -168,54 +180,7 @@ def explanation(rows: list[dict[str, object]]) -> str:
                 "delta_w* of a model ZMP or a planned stance; its row is its simulated 10-s "
                 "walk" + (f", where {'; '.join(str(x) for x in held)}." if held else ".")  # type: ignore[attr-defined]
             )
-    return " ".join(text)
-
-
-#: The criteria of the verdict: row key (R/L pairs by their stem), label, better, unit, scale.
-CRITERIA = (
-    ("delta_w_model", "delta_w* of the model ZMP", "min", "mm"),
-    ("delta_w_sim", "delta_w* of the simulated contact ZMP", "min", "mm"),
-    ("survival_rate", "survival under perturbations", "max", "%"),
-    ("weakest_push", "weakest of the four push limits", "max", "N s"),
-    ("energy_per_m_j", "energy per metre walked", "min", "J/m"),
-    ("speed_m_s", "speed", "max", "m/s"),
-)
-
-
-def _criterion(r: dict[str, object], key: str) -> float | None:
-    if f"{key}_R_mm" in r:
-        if r[f"{key}_R_mm"] is None:  # a walk that fell
-            return None
-        return 0.5 * (float(r[f"{key}_R_mm"]) + float(r[f"{key}_L_mm"]))  # type: ignore[arg-type]
-    if key == "weakest_push":
-        pushes = [r.get(f"max_push_{d}_Ns") for d in ("forward", "backward", "left", "right")]
-        return None if None in pushes else min(float(p) for p in pushes)  # type: ignore[arg-type]
-    v = r.get(key)
-    if v is None:
-        return None
-    return 100.0 * float(v) if key == "survival_rate" else float(v)  # type: ignore[arg-type]
-
-
-def verdict(rows: list[dict[str, object]]) -> str:
-    """Which gait is best on what, with the figures (walks that fell are not ranked on their
-    simulated figures)."""
-    if len(rows) < 2:
-        return ""
-    parts = []
-    for key, label, better, unit in CRITERIA:
-        simulated = key != "delta_w_model"
-        vals = {
-            str(r["gait"]): v
-            for r in rows
-            if (v := _criterion(r, key)) is not None and not (simulated and r["fell"])
-        }
-        if len(vals) < 2:
-            continue
-        pick = min if better == "min" else max
-        best = pick(vals, key=lambda n: vals[n])
-        ranked = ", ".join(f"{n} {vals[n]:.3g}" for n in sorted(vals, key=lambda n: vals[n]))
-        parts.append(f"{label}: {best} ({ranked} {unit})")
-    return ("Best on each criterion — " + "; ".join(parts) + ".") if parts else ""
+    return text
 
 
 def energy_explanation(rows: list[dict[str, object]]) -> str:
@@ -241,45 +206,3 @@ def energy_explanation(rows: list[dict[str, object]]) -> str:
         "support gaits cost more energy here, whereas the thesis measured NAOqi's own "
         "closed-loop walk on the robot against its replayed gaits (docs/simulation.md)."
     )
-
-
-def text_table(rows: list[dict[str, object]]) -> str:
-    """The comparison table as plain text (what ``naogait compare`` prints): with the run
-    (open loop, closed loop, engine) and, when there were trials, survival [% (95 % CI)]."""
-    trials = any("survival_rate" in r for r in rows)
-    lines = [
-        f"{'gait':16s} {'run':11s} {'dw* model R/L':>15s} {'dw* contact':>15s} "
-        f"{'dw* naoqisim':>15s} {'fell':>5s} {'dist m':>7s} {'speed':>6s} {'E J':>6s} "
-        f"{'Q A s':>6s} " + (f"{'survival % (95 % CI)':>21s} " if trials else "") + "thesis R/L"
-    ]
-    for r in rows:
-        v = {
-            k: float(x)
-            for k, x in r.items()
-            if isinstance(x, int | float) and not isinstance(x, bool)
-        }
-        th = r["thesis_F_eR_F_eL_mm"]
-        thesis = f"{th[0]:.1f}/{th[1]:.1f}" if isinstance(th, tuple) else "-"
-
-        def pair(key: str, v: dict[str, float] = v, engine: bool = r.get("run") == "engine") -> str:
-            if engine:  # no plan: no delta_w* of its own
-                return f"{'-':>15s}"
-            if f"{key}_R_mm" not in v:
-                return f"{'fell':>15s}"
-            return f"{v[key + '_R_mm']:7.1f}/{v[key + '_L_mm']:<7.1f}"
-
-        survival = ""
-        if trials:
-            ci = r.get("survival_ci95")
-            survival = (
-                f"{100 * v['survival_rate']:8.1f} ({100 * ci[0]:4.1f}-{100 * ci[1]:4.1f}) "
-                if "survival_rate" in v and isinstance(ci, tuple)
-                else f"{'-':>21s} "
-            )
-        lines.append(
-            f"{r['gait']!s:16s} {r.get('run', '')!s:11s} {pair('delta_w_model')}"
-            f" {pair('delta_w_sim')} {pair('delta_w_naoqisim')}"
-            f" {r['fell']!s:>5s} {v['distance_m']:7.3f} {v['speed_m_s']:6.3f}"
-            f" {v['energy_j']:6.1f} {v['charge_a_s']:6.1f} {survival}{thesis}"
-        )
-    return "\n".join(lines)

@@ -1,17 +1,64 @@
-"""The self-contained HTML report of a gait comparison (``report/index.html``): the table,
-the explanation and every figure embedded as PNG."""
+"""The report's summary page (``report/index.html``): the verdict first, then the 3D replay,
+the tables (grouped, sortable, in words and units), the findings in short paragraphs and the
+figures that compare the gaits; each gait's card (:mod:`naogait.report.gait_page`) is linked.
+Self-contained: the figures are embedded palette PNGs, the replay packed."""
 
 from __future__ import annotations
 
-import base64
 import html
+import re
 
 import numpy as np
 
 from naogait.pipeline import GaitRun
-from naogait.report.compare import energy_explanation, explanation, verdict
-from naogait.report.figures import new_figure, png_bytes
+from naogait.report.columns import SORT_SCRIPT, html_tables
+from naogait.report.compare import energy_explanation, findings, orderings
+from naogait.report.figures import img_tag, new_figure
+from naogait.report.verdict import verdict_html
 from naogait.robustness.report import RobustnessReport
+from naogait.sim.config import SimConfig
+
+#: The pages' style: tables that wrap inside the page, figures that shrink to it.
+PAGE_STYLE = (
+    "body{font-family:sans-serif;max-width:1200px;margin:auto;padding:0 12px;line-height:1.4}"
+    "table.naogait-table{border-collapse:collapse;margin:6px 0 14px;max-width:100%}"
+    "table.naogait-table td,table.naogait-table th{border:1px solid #bbb;padding:3px 7px;"
+    "font-size:13px;text-align:right}"
+    "table.naogait-table td:first-child,table.naogait-table th{text-align:left}"
+    "table.naogait-table th{background:#eef1f5;font-weight:600}"
+    "table.card{display:inline-table;vertical-align:top;margin-right:14px}"
+    "table.card caption{font-weight:600;text-align:left;padding:4px 0}"
+    "img{max-width:100%}.conditions{color:#555;font-size:13px}"
+)
+
+
+def gait_file(name: str) -> str:
+    """The file name of a gait's page in ``gaits/`` (letters, digits, '-', '_', '.')."""
+    return re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("._") + ".html"
+
+
+def conditions(rows: list[dict[str, object]], cfg: SimConfig | None = None) -> str:
+    """How the walks were simulated: each gait's run (open loop, closed loop, engine), the
+    servos, the sole, naogait's version and the simulation model's digest."""
+    from naogait.sim.model import sim_model
+    from naogait.version import __version__
+
+    if not rows:
+        return ""
+    cfg = cfg or SimConfig()
+    r = rows[0]
+    servos = (
+        "PD servos + torque feedforward (ideal tracking)"
+        if r.get("feedforward")
+        else "PD servos on the angles only (as the robot)"
+    )
+    sole = "the measured sole outline" if r.get("sole") == "measured" else "the thesis's rectangle"
+    runs = sorted({str(x.get("run")) for x in rows})
+    model = sim_model(cfg.servo, cfg.timestep, sole_name=cfg.sole).digest
+    return (
+        f"Simulated: {', '.join(runs)}; {servos}; {sole}; naogait {__version__}, "
+        f"simulation model {model}."
+    )
 
 
 def robustness_text(robust: list[RobustnessReport], rows: list[dict[str, object]]) -> str:
@@ -22,258 +69,120 @@ def robustness_text(robust: list[RobustnessReport], rows: list[dict[str, object]
     best = max(
         robust, key=lambda r: (r.survival_rate, min(r.pushes.worst().values()) if r.pushes else 0)
     )
-    parts = [
-        f"{r.name}: survival {100 * r.survival_rate:.0f} % (95 % CI "
-        f"{100 * r.survival_ci95[0]:.0f}-{100 * r.survival_ci95[1]:.0f} %)"
-        + (f", weakest push {min(r.pushes.worst().values()):.2f} N s" if r.pushes else "")
-        for r in robust
-    ]
     return (
-        f"Perturbed trials ({robust[0].trials} per gait, default perturbations): "
-        + "; ".join(parts)
-        + f". Most robust: {best.name}; most stable by delta_w* (contact ZMP): {stablest} — "
+        f"{robust[0].trials} perturbed trials per gait (default perturbations). Most robust: "
+        f"{best.name}; most stable by δw* of the contact ZMP: {stablest} — "
         + ("the two agree." if best.name == stablest else "they disagree.")
     )
 
 
-def _img(fig: object) -> str:
-    data = base64.b64encode(png_bytes(fig)).decode()  # type: ignore[arg-type]
-    return f'<img alt="figure" src="data:image/png;base64,{data}"/>'
-
-
-def figures(runs: list[GaitRun]) -> list[tuple[str, str]]:
-    """(caption, <img>) pairs: ZMP paths, indices, currents, stick figures."""
-    from naogait.report.sticks import draw_sticks
-    from naogait.report.zmp_figures import zmp_path_axes
-
-    out = []
-    fig = new_figure(13.0, 3.6 * len(runs))
-    for k, g in enumerate(runs):
-        ax = fig.add_subplot(len(runs), 1, k + 1)
-        zmp_path_axes(
-            ax,
-            g.traj.footprints,
-            {"model ZMP": g.dynamics.zmp, "simulated ZMP (contacts)": g.sim.zmp_contact},
-            f"{g.name}: ZMP paths",
-        )
-    out.append(("ZMP paths over the footprints (Figs. 7.3-7.5)", _img(fig)))
-    fig = new_figure(13.0, 4.0)
+def indices_figure(runs: list[GaitRun]) -> str:
+    """δk* per step of each foot, and δw*, of the model and the contact ZMP (Figs. 7.6-7.8)."""
+    fig = new_figure(12.0, 3.6)
     for k, side in enumerate(("right", "left")):
         ax = fig.add_subplot(1, 3, k + 1)
         for g in runs:
-            for rep, ls, lab in ((g.model, "-", "model"), (g.contact, ":", "sim")):
+            for rep, ls, lab in ((g.model, "-", "model"), (g.contact, ":", "contact")):
                 st = [s for s in rep.steps if s.support == side]
-                ax.plot(
-                    [s.step for s in st],
-                    [s.delta_k * 1e3 for s in st],
-                    ls,
-                    marker=".",
-                    label=f"{g.name} ({lab})",
-                )
-        ax.set_title(f"δk* per step, {side} foot (Figs. 7.6/7.7)", fontsize=9)
+                ax.plot([s.step for s in st], [s.delta_k * 1e3 for s in st], ls, marker=".",
+                        label=f"{g.name} ({lab})")  # fmt: skip
+        ax.set_title(f"δk* per step, {side} foot [mm] (Figs. 7.6/7.7)", fontsize=9)
         ax.set_xlabel("step")
-        ax.set_ylabel("mm")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=6)
     ax = fig.add_subplot(1, 3, 3)
     x = np.arange(len(runs))
     for j, (side, off) in enumerate((("right", -0.2), ("left", 0.2))):
-        ax.bar(
-            x + off - 0.1,
-            [g.model.delta_w[side] * 1e3 for g in runs],
-            0.2,
-            label=f"model {side}",
-            color=f"C{j}",
-        )
-        ax.bar(
-            x + off + 0.1,
-            [g.contact.delta_w[side] * 1e3 for g in runs],
-            0.2,
-            label=f"sim {side}",
-            color=f"C{j}",
-            alpha=0.5,
-        )
+        for src, dx, alpha in (("model", -0.1, 1.0), ("contact", 0.1, 0.5)):
+            vals = [getattr(g, src).delta_w[side] * 1e3 for g in runs]
+            ax.bar(x + off + dx, vals, 0.2, label=f"{src} {side}", color=f"C{j}", alpha=alpha)
     ax.set_xticks(x, [g.name for g in runs], fontsize=8)
-    ax.set_title("δw* (Fig. 7.8)", fontsize=9)
-    ax.set_ylabel("mm")
+    ax.set_title("δw* [mm] (Fig. 7.8)", fontsize=9)
     ax.legend(fontsize=6)
-    out.append(("Stability indices δk* and δw*", _img(fig)))
-    fig = new_figure(13.0, 8.0)
-    motors = runs[0].sim.energy.motors
-    for k, side in enumerate(("L", "R")):
-        ax = fig.add_subplot(2, 2, k + 1)
-        for g in runs:
-            legs = [
-                j
-                for j, n in enumerate(motors)
-                if n.startswith(side) and any(p in n for p in ("Hip", "Knee", "Ankle"))
-            ]
-            cur = g.sim.energy.current[:, legs].sum(axis=1)
-            ax.plot(g.sim.t[: len(cur)], cur, lw=0.8, label=g.name)
-        ax.set_title(
-            f"{'left' if side == 'L' else 'right'} leg estimated current (Figs. 7.12/7.13)",
-            fontsize=9,
-        )
-        ax.set_xlabel("t [s]")
-        ax.set_ylabel("A")
-        ax.legend(fontsize=7)
-        ax.grid(alpha=0.3)
-    ax = fig.add_subplot(2, 2, 3)
-    legs = [j for j, n in enumerate(motors) if any(p in n for p in ("Hip", "Knee", "Ankle"))]
-    for k, g in enumerate(runs):
-        ax.bar(
-            np.arange(len(legs)) + 0.8 * k / len(runs),
-            g.sim.energy.charge[legs],
-            0.8 / len(runs),
-            label=g.name,
-        )
-    ax.set_xticks(np.arange(len(legs)), [motors[j] for j in legs], rotation=90, fontsize=6)
-    ax.set_title("charge per leg joint (Fig. 7.14)", fontsize=9)
-    ax.set_ylabel("A s")
-    ax.legend(fontsize=7)
-    ax = fig.add_subplot(2, 2, 4)
-    ax.bar([g.name for g in runs], [g.sim.energy.total_charge for g in runs])
-    ax.set_title("total charge (Fig. 7.15)", fontsize=9)
-    ax.set_ylabel("A s")
-    from naogait.report.energy_figures import ESTIMATE_NOTE
+    return img_tag(fig, "stability indices")
 
-    out.append(
-        (
-            "Estimated motor currents from the simulated torques (Figs. 7.12-7.15)",
-            _img(fig) + f"<p><small>{html.escape(ESTIMATE_NOTE)}</small></p>",
-        )
-    )
-    for g in runs:
-        fig = new_figure(13.0, 4.0)
-        draw_sticks(fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2), g.traj, g.joints)
-        fig.suptitle(g.name)
-        out.append((f"{g.name}: posture sequence from the forward model", _img(fig)))
-    return out
+
+def charge_figure(runs: list[GaitRun]) -> str:
+    """Estimated charge per leg motor and in total (Figs. 7.14/7.15)."""
+    from naogait.report.card_figures import LEG_MOTORS
+
+    fig = new_figure(12.0, 3.2)
+    ax = fig.add_subplot(1, 3, (1, 2))
+    motors = runs[0].sim.energy.motors
+    legs = [j for j, n in enumerate(motors) if n in LEG_MOTORS]
+    for k, g in enumerate(runs):
+        ax.bar(np.arange(len(legs)) + 0.8 * k / len(runs), g.sim.energy.charge[legs],
+               0.8 / len(runs), label=g.name)  # fmt: skip
+    ax.set_xticks(np.arange(len(legs)), [motors[j] for j in legs], rotation=60, fontsize=6)
+    ax.set_title("charge per leg motor [A s] (Fig. 7.14)", fontsize=9)
+    ax.legend(fontsize=7)
+    ax = fig.add_subplot(1, 3, 3)
+    ax.bar([g.name for g in runs], [g.sim.energy.total_charge for g in runs])
+    ax.set_title("total charge [A s] (Fig. 7.15)", fontsize=9)
+    ax.tick_params(axis="x", labelsize=7)
+    return img_tag(fig, "charge")
 
 
 def html_report(
-    runs: list[GaitRun], rows: list[dict[str, object]], robust: list[RobustnessReport] | None = None
+    runs: list[GaitRun],
+    rows: list[dict[str, object]],
+    robust: list[RobustnessReport] | None = None,
+    cfg: SimConfig | None = None,
+    cards: bool = False,
 ) -> str:
-    """A self-contained HTML page (figures embedded)."""
-    cols = [
-        "gait",
-        "generator",
-        "W1_dy_p_mm",
-        "W2_dz_f_mm",
-        "delta_w_model_R_mm",
-        "delta_w_model_L_mm",
-        "delta_w_sim_R_mm",
-        "delta_w_sim_L_mm",
-        "delta_w_fsr_R_mm",
-        "delta_w_fsr_L_mm",
-        "delta_w_naoqisim_R_mm",
-        "delta_w_naoqisim_L_mm",
-        "thesis_F_eR_F_eL_mm",
-        *(
-            [
-                "survival_rate",
-                "survival_ci95",
-                "max_push_forward_Ns",
-                "max_push_backward_Ns",
-                "max_push_left_Ns",
-                "max_push_right_Ns",
-            ]
-            if robust
-            else []
-        ),
-        "zmp_sim_vs_model_rms_mm",
-        "fsr_clipped_fraction",
-        "ik_error_max_deg",
-        "feedforward",
-        "fell",
-        "distance_m",
-        "speed_m_s",
-        "lateral_deviation_mm",
-        "heading_error_deg",
-        "energy_j",
-        "energy_per_m_j",
-        "charge_a_s",
-        "swing_time_s",
-        "double_support_charge_a_s",
-        "servo_torque_over_limit",
-    ]
+    """The summary page: self-contained, or with ``cards`` a page of the report folder
+    (:func:`naogait.report.main_job.write_comparison`) that links each gait's card in
+    ``gaits/`` and shares the 3D viewer's script (:data:`~naogait.report.replay_html.ASSET`)."""
+    from naogait.report.replay import replay_data
+    from naogait.report.replay_html import ASSET, replay_section, three_version
 
-    def fmt(v: object) -> str:
-        if isinstance(v, tuple) and len(v) == 2 and all(isinstance(x, float) and x <= 1 for x in v):
-            return f"{v[0]:.2f}-{v[1]:.2f}"
-        if isinstance(v, float):
-            return f"{v:.3f}" if abs(v) < 10 else f"{v:.1f}"
-        if isinstance(v, tuple):
-            return " / ".join(f"{x:.1f}" for x in v)
-        if isinstance(v, list):
-            return html.escape("; ".join(str(x) for x in v)) if v else "none"
-        if v is None:
-            return "-"
-        return html.escape(str(v))
-
-    head = "".join(f"<th>{html.escape(c_)}</th>" for c_ in cols)
-    body = "".join(
-        "<tr>" + "".join(f"<td>{fmt(r.get(c_))}</td>" for c_ in cols) + "</tr>" for r in rows
-    )
-    figs = "".join(f"<h3>{html.escape(cap)}</h3>{img}" for cap, img in figures(runs))
+    esc = html.escape
+    links = ""
+    if cards:
+        links = (
+            "<p>Gait cards (one page per gait): "
+            + " · ".join(
+                f'<a href="gaits/{esc(gait_file(g.name))}">{esc(g.name)}</a>' for g in runs
+            )
+            + "</p>"
+        )
+    order = "".join(f"<li>{esc(x)}</li>" for x in orderings(rows))
+    found = "".join(f"<p>{esc(x)}</p>" for x in findings(rows))
+    figs = [("Stability indices δk* and δw*", indices_figure(runs))]
     if robust:
         from naogait.report.robustness_figures import robustness_figure
 
-        text = html.escape(robustness_text(robust, rows))
-        figs = (
-            "<h3>Robustness: survival over perturbed trials and push limits "
-            f"(docs/robustness.md)</h3>{_img(robustness_figure(robust))}<p>{text}</p>" + figs
-        )
-    from naogait.report.replay import replay_data
-    from naogait.report.replay_html import replay_section
-
-    replay = replay_section([replay_data(g) for g in runs])
-    params = "".join(
-        f"<h3>{html.escape(g.name)}</h3><p>{html.escape(g.description)}</p><pre>"
-        f"{html.escape(_params_text(g))}</pre>"
-        for g in runs
-    )
+        figs.insert(0, ("Robustness: survival and push limits (docs/robustness.md)",
+                        img_tag(robustness_figure(robust), "robustness")
+                        + f"<p>{esc(robustness_text(robust, rows))}</p>"))  # fmt: skip
+    figs.append(("Estimated charge (docs/simulation.md)", charge_figure(runs)))
+    figures = "".join(f"<h3>{esc(t)}</h3>{body}" for t, body in figs)
     return f"""<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>naogait: gait comparison</title>
-<style>body{{font-family:sans-serif;max-width:1400px;margin:auto}}table{{border-collapse:collapse}}
-td,th{{border:1px solid #aaa;padding:3px 6px;font-size:12px}}img{{max-width:100%}}</style>
-</head><body>
+<style>{PAGE_STYLE}</style></head><body>
 <h1>Nao V5 gait comparison (thesis chapter 7)</h1>
-<p>{html.escape(_conditions(rows))}</p>
+<p class="conditions">{esc(conditions(rows, cfg))}</p>
+<h2 id="verdict">Verdict</h2>
+{verdict_html(rows)}
+{links}
 <h2>The walks in 3D</h2>
-{replay}
-<p>Stability index δw* (7.4), in mm (smaller is more stable), from four ZMPs: the model ZMP
-(Newton-Euler on the planned motion), the simulated contact ZMP (where the ZMP physically is),
-the simulated FSRs under a rigid sole, and the FSR values Webots for Nao infers (naoqisim), which
-is how the thesis computed its Table 7.3. Energy and charge are estimates from the simulated
-actuator torques (docs/simulation.md).</p>
-<table><tr>{head}</tr>{body}</table>
-<p>{html.escape(explanation(rows))}</p>
-<p>{html.escape(verdict(rows))}</p>
-<p>{html.escape(energy_explanation(rows))}</p>
-{figs}
-<h2>Parameters</h2>{params}
+{replay_section([replay_data(g, cfg=cfg) for g in runs], ASSET if cards else "")}
+<h2>The tables</h2>
+<p>δw* (7.4): the stability index of the thesis, from four ZMPs — the model ZMP (Newton-Euler
+on the planned motion), the simulated contact ZMP (where the ZMP physically is), the simulated
+FSRs under a rigid sole, and the FSR values Webots for Nao infers (naoqisim), the way the thesis
+computed its Table 7.3. Click a heading to sort.</p>
+{html_tables(rows)}
+<h2>Findings</h2>
+<p>Least to most stable:</p><ul>{order}</ul>
+{found}
+<p>{esc(energy_explanation(rows))}</p>
+<h2>Figures</h2>
+{figures}
+<p class="conditions">3D: {esc(three_version())} (MIT licence).</p>
+{SORT_SCRIPT}
 </body></html>
 """
 
 
-def _conditions(rows: list[dict[str, object]]) -> str:
-    """How the walks were simulated: the loop, the servos, the sole, naogait's version."""
-    from naogait.version import __version__
-
-    if not rows:
-        return ""
-    r = rows[0]
-    servos = (
-        "PD servos + torque feedforward (ideal tracking)"
-        if r.get("feedforward")
-        else ("PD servos on the angles only (as the robot)")
-    )
-    sole = "the measured sole outline" if r.get("sole") == "measured" else "the thesis's rectangle"
-    return f"Simulated: {r.get('run')}, {servos}, {sole}; naogait {__version__}."
-
-
-def _params_text(g: GaitRun) -> str:
-    from naogait.gait.io import dump_gait
-
-    return dump_gait(g.traj.params, g.name)
+__all__ = ["PAGE_STYLE", "conditions", "gait_file", "html_report", "robustness_text"]

@@ -10,8 +10,9 @@ from naogait.engine.motion import Command
 from naogait.engine.params import EngineParams
 from naogait.files import to_json, write_atomic
 from naogait.pipeline import GaitLike, GaitRun, run_many
-from naogait.report.compare import explanation, table, verdict
+from naogait.report.compare import explanation, table
 from naogait.report.defaults import DEFAULT_GAITS, DEFAULT_TRIALS
+from naogait.report.verdict import verdict
 from naogait.robustness.report import RobustnessReport, robustness
 from naogait.sim.config import SimConfig
 
@@ -25,6 +26,7 @@ class Comparison:
     rows: list[dict[str, object]]
     explanation: str
     robustness: list[RobustnessReport]
+    cfg: SimConfig | None = None
 
 
 def compare(
@@ -51,7 +53,7 @@ def compare(
     if engine is not None:
         rows.append(_engine_row(engine, cfg, threads, trials, pushes, seed, progress, reports))
     text = " ".join(t for t in (explanation(rows), verdict(rows)) if t)
-    return Comparison(runs, rows, text, reports)
+    return Comparison(runs, rows, text, reports, cfg)
 
 
 #: The engine's entry in a comparison: its commands, parameters and name.
@@ -99,12 +101,68 @@ def robustness_columns(rep: RobustnessReport) -> dict[str, object]:
 
 
 def write_comparison(c: Comparison, folder: str | Path) -> list[Path]:
-    """``index.html`` (self-contained) and ``table.json`` into ``folder`` (created)."""
-    from naogait.report.compare_html import html_report
+    """Into ``folder`` (created): ``index.html`` (the summary), the 3D viewer's script it
+    loads (``assets/naogait-3d.js``: three.js, shared so that no page carries it), one gait
+    card per simulated gait in ``gaits/`` and ``table.json`` (rows with angles in radians, the
+    columns in words and units, the verdict, the conditions)."""
+    from naogait.report.compare_html import gait_file, html_report
+    from naogait.report.replay_html import ASSET, replay_asset
 
     out = Path(folder)
-    out.mkdir(parents=True, exist_ok=True)
-    return [
-        write_atomic(out / "index.html", html_report(c.runs, c.rows, c.robustness)),
-        write_atomic(out / "table.json", to_json({"rows": c.rows, "explanation": c.explanation})),
+    (out / "gaits").mkdir(parents=True, exist_ok=True)
+    (out / ASSET).parent.mkdir(parents=True, exist_ok=True)
+    written = [
+        write_atomic(out / "gaits" / gait_file(g.name), gait_card(c, k, "../index.html"))
+        for k, g in enumerate(c.runs)
     ]
+    return [
+        write_atomic(
+            out / "index.html", html_report(c.runs, c.rows, c.robustness, c.cfg, cards=True)
+        ),
+        write_atomic(out / ASSET, replay_asset()),
+        *written,
+        write_atomic(out / "table.json", to_json(comparison_json(c))),
+    ]
+
+
+def comparison_json(c: Comparison) -> dict[str, object]:
+    """``table.json`` (and ``compare --json``): the rows (angles in radians), the columns in
+    words and units, the verdict, the explanation and how the walks were simulated."""
+    from naogait.report.columns import columns_json, json_row
+    from naogait.report.compare_html import conditions
+
+    return {
+        "rows": [json_row(r) for r in c.rows],
+        "columns": columns_json(),
+        "verdict": verdict(c.rows),
+        "explanation": c.explanation,
+        "conditions": conditions(c.rows, c.cfg),
+    }
+
+
+def comparison_text(c: Comparison) -> str:
+    """What ``compare`` prints: the verdict (one criterion a line), the tables (angles in
+    degrees), the orderings and the findings."""
+    from naogait.report.columns import text_tables
+    from naogait.report.compare import findings, orderings
+    from naogait.report.compare_html import conditions
+    from naogait.report.verdict import picks
+
+    lines = [conditions(c.rows, c.cfg), ""]
+    p = picks(c.rows)
+    if p:
+        lines += ["Verdict", *(f"  {x.sentence()}" for x in p), ""]
+    lines += [text_tables(c.rows), "", "Least to most stable:"]
+    lines += [f"  {x}" for x in orderings(c.rows)]
+    return "\n".join([*lines, "", *findings(c.rows)])
+
+
+def gait_card(c: Comparison, k: int = 0, back: str = "") -> str:
+    """The gait card (:mod:`naogait.report.gait_page`) of the comparison's gait ``k`` (what
+    ``naogait report GAIT`` writes; ``back``: a link to the comparison, "" for none)."""
+    from naogait.report.compare_html import conditions
+    from naogait.report.gait_page import gait_page
+
+    g = c.runs[k]
+    rep = next((r for r in c.robustness if r.name == g.name), None)
+    return gait_page(g, c.rows[k], rep, c.cfg, conditions([c.rows[k]], c.cfg), back)

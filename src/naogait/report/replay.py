@@ -1,19 +1,20 @@
 """What a 3D replay shows of a simulated walk, as data for the browser (:mod:`.replay_html`).
 
-Per frame (default 50 Hz, the simulation's records picked at the nearest time): the world
-pose of every body that carries a visible MJCF geom, posed from the simulated torso pose and
-joint angles with MuJoCo's own forward kinematics (``mj_kinematics``), and the same for the
-planned motion (planned torso pose and joints: the ghost); the contact ZMP; the support
-polygon (hull of the soles carrying more than 5 % of the weight); the 8 FSR positions and
-readings. Once per walk: the geoms (type, size, local pose, from the compiled MJCF), the
-planned footprints with the time each foot lands, the floor's orientation, and the fall.
+Per frame (default 25 Hz, the viewer interpolating the poses between frames; the
+simulation's records picked at the nearest time): the world pose of every body that carries a
+visible MJCF geom, posed from the simulated torso pose and joint angles with MuJoCo's own
+forward kinematics (``mj_kinematics``), and the same for the planned motion (planned torso
+pose and joints: the ghost); the contact ZMP; the support polygon (hull of the soles carrying
+more than 5 % of the weight); the 8 FSR positions and readings. Once per walk: the geoms
+(type, size, local pose, from the compiled MJCF), the planned footprints with the time each
+foot lands, the floor's orientation, and the fall.
 
-Arrays travel as base64 of little-endian float32 (about 1 MB for a 15-s walk).
+Arrays travel packed (:mod:`naogait.report.packing`: lengths to 0.1 mm, quaternion
+components to 5e-4, forces to 0.01 N; about 85 KB for a 15-s walk, 1.1 MB as float32).
 """
 
 from __future__ import annotations
 
-import base64
 from typing import Any, Final
 
 import mujoco
@@ -26,12 +27,13 @@ from naogait.model.inertial import TOTAL_MASS
 from naogait.model.sole import Sole
 from naogait.model.sole import sole as sole_of
 from naogait.pipeline import GaitRun
+from naogait.report.packing import FORCE_STEP, LENGTH_STEP, POSE_STEPS, pack_frames
 from naogait.sim.config import SimConfig
 from naogait.sim.controls import floor_quat, playback_model
 from naogait.sim.result import SimResult
 from naogait.spatial import matrix_to_quat, quat_to_matrix
 
-DEFAULT_FPS: Final = 50.0
+DEFAULT_FPS: Final = 25.0
 SIDES: Final[tuple[c.Side, c.Side]] = ("left", "right")
 #: A sole in contact carries more than this share of the weight.
 CONTACT_SHARE: Final = 0.05
@@ -43,10 +45,6 @@ _TYPES: Final = {
     int(mujoco.mjtGeom.mjGEOM_ELLIPSOID): "ellipsoid",
 }
 MIN_GEOM_SIZE: Final = 0.002  # [m]: smaller geoms (the sole's contact spheres) are not drawn
-
-
-def _b64(a: np.ndarray) -> str:
-    return base64.b64encode(np.ascontiguousarray(a, dtype="<f4").tobytes()).decode()
 
 
 def _geoms(m: mujoco.MjModel) -> tuple[list[int], list[dict[str, Any]]]:
@@ -143,7 +141,7 @@ def replay_data(run: GaitRun, fps: float = DEFAULT_FPS, cfg: SimConfig | None = 
     ghost = None
     if jt.T_world_torso is not None:
         kp = _nearest(jt.t, t)
-        ghost = _b64(_poses(sim, bodies, jt.q[kp], jt.T_world_torso[kp]))
+        ghost = pack_frames(_poses(sim, bodies, jt.q[kp], jt.T_world_torso[kp]), POSE_STEPS)
     Rf = quat_to_matrix(np.asarray(floor_quat(jt))[None])[0]
     prints = [
         _print(p.side, Rf @ np.array([p.x, p.y, 0.0]), p.yaw, p.t) for p in run.traj.footprints
@@ -193,12 +191,12 @@ def _walk_data(
         "duration": float(t[-1]),
         "bodies": len(bodies),
         "geoms": geoms,
-        "sim": _b64(sim_poses),
-        "zmp": _b64(zmp),
-        "support": _b64(poly),
+        "sim": pack_frames(sim_poses, POSE_STEPS),
+        "zmp": pack_frames(zmp, LENGTH_STEP),
+        "support": pack_frames(poly, LENGTH_STEP),
         "support_count": [int(x) for x in count],
-        "fsr_pos": _b64(np.concatenate(fsr_pos, axis=1)),
-        "fsr": _b64(r.fsr[idx]),
+        "fsr_pos": pack_frames(np.concatenate(fsr_pos, axis=1), LENGTH_STEP),
+        "fsr": pack_frames(r.fsr[idx], FORCE_STEP),
         "fsr_max": float(c.FSR_MAX_FORCE),
         "footprints": prints,
         "sole_outline": {s: sole.polygon(s).ravel().tolist() for s in SIDES},

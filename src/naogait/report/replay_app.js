@@ -16,12 +16,26 @@ const ui = {
   fall: root.querySelector("[data-role=fall]"),
 };
 
-function floats(b64) {
-  const bin = atob(b64);
-  const bytes = new Uint8Array(bin.length);
-  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
-  return new Float32Array(bytes.buffer);
+// A packed frame array (naogait/report/packing.py): deflated int32 differences between
+// frames of n channels, in steps of q; decoded once per walk, before anything is drawn.
+async function unpackFloats(p) {
+  const bytes = Uint8Array.from(atob(p.z), (ch) => ch.charCodeAt(0));
+  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("deflate"));
+  const d = new Int32Array(await new Response(stream).arrayBuffer());
+  const out = new Float32Array(d.length);
+  const acc = new Float64Array(p.n);
+  const q = Array.isArray(p.q) ? p.q : new Array(p.n).fill(p.q);
+  for (let i = 0; i < d.length; i++) {
+    const c = i % p.n;
+    acc[c] += d[i];
+    out[i] = acc[c] * q[c];
+  }
+  return out;
 }
+
+const PACKED = ["sim", "ghost", "zmp", "support", "fsr_pos", "fsr"];
+await Promise.all(walks.flatMap((w) => PACKED.filter((k) => w[k]).map(async (k) => { w[k] = await unpackFloats(w[k]); })));
+const floats = (a) => a.slice(); // a copy per build (the trail is lifted in place)
 
 THREE.Object3D.DEFAULT_UP.set(0, 0, 1);
 const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
@@ -71,11 +85,18 @@ function robot(walk, material) {
   return { group, bodies };
 }
 
-function pose(rb, poses, nb, k) {
+// Bodies posed between frames k and k + 1 (a in [0, 1]): positions interpolated linearly,
+// quaternions normalised-linearly on the shorter arc.
+function pose(rb, poses, nb, k, a) {
+  const k1 = Math.min(k + 1, poses.length / (7 * nb) - 1);
   for (let b = 0; b < nb; b++) {
     const o = (k * nb + b) * 7;
-    rb.bodies[b].position.set(poses[o], poses[o + 1], poses[o + 2]);
-    rb.bodies[b].quaternion.set(poses[o + 4], poses[o + 5], poses[o + 6], poses[o + 3]);
+    const o1 = (k1 * nb + b) * 7;
+    const at = (i) => poses[o + i] + a * (poses[o1 + i] - poses[o + i]);
+    rb.bodies[b].position.set(at(0), at(1), at(2));
+    const s = poses[o + 3] * poses[o1 + 3] + poses[o + 4] * poses[o1 + 4] + poses[o + 5] * poses[o1 + 5] + poses[o + 6] * poses[o1 + 6] < 0 ? -1 : 1;
+    const qt = (i) => (1 - a) * poses[o + i] + a * s * poses[o1 + i];
+    rb.bodies[b].quaternion.set(qt(4), qt(5), qt(6), qt(3)).normalize();
   }
 }
 
@@ -158,10 +179,12 @@ function show(t) {
   const w = view.walk;
   const k = Math.max(0, Math.min(w.frames - 1, Math.round(t * w.fps)));
   state.frame = k;
-  pose(view.sim, view.simPoses, w.bodies, k);
+  const k0 = Math.max(0, Math.min(w.frames - 1, Math.floor(t * w.fps)));
+  const a = Math.max(0, Math.min(1, t * w.fps - k0));
+  pose(view.sim, view.simPoses, w.bodies, k0, a);
   if (view.ghost) {
     view.ghost.group.visible = ui.ghost.checked;
-    pose(view.ghost, view.ghostPoses, w.bodies, k);
+    pose(view.ghost, view.ghostPoses, w.bodies, k0, a);
   }
   for (const p of view.prints) p.line.material.opacity = p.t <= t + 1e-9 ? 1.0 : 0.25;
   view.trail.geometry.setDrawRange(0, k + 1);

@@ -11,10 +11,12 @@ from naogait.robustness.report import RobustnessReport
 
 
 def robustness_figure(reports: list[RobustnessReport]) -> Figure:
-    """Survival rate (95 % Wilson interval) per gait, and the push limits on a polar plot with
-    the LIPM's capturability bound at mid single support (dotted, naogait.pushes)."""
-    fig = new_figure(12.0, 4.5)
-    ax = fig.add_subplot(1, 2, 1)
+    """Survival rate (95 % Wilson interval) per gait, and — when the push limits were searched —
+    the push limits on a polar plot with the LIPM's capturability bound at mid single support
+    (dotted, naogait.pushes)."""
+    pushes = any(r.pushes is not None for r in reports)
+    fig = new_figure(12.0 if pushes else 2.5 + 1.2 * len(reports), 4.5 if pushes else 3.5)
+    ax = fig.add_subplot(1, 2 if pushes else 1, 1)
     x = np.arange(len(reports))
     rates = np.array([r.survival_rate for r in reports])
     ci = np.array([r.survival_ci95 for r in reports]).reshape(-1, 2)
@@ -26,6 +28,8 @@ def robustness_figure(reports: list[RobustnessReport]) -> Figure:
     ax.set_ylim(0, 105)
     ax.set_ylabel("survival [%] (95 % CI)")
     ax.set_title(f"perturbed trials ({reports[0].trials} per gait)" if reports else "", fontsize=9)
+    if not pushes:  # no push search (--no-pushes): no empty polar plot
+        return fig
     ax = fig.add_subplot(1, 2, 2, projection="polar")
     angles = np.array([*list(DIRECTIONS.values()), 0.0])
     for k, r in enumerate(reports):
@@ -41,6 +45,5 @@ def robustness_figure(reports: list[RobustnessReport]) -> Figure:
             ax.plot(angles, [*w, w[0]], ":", color=f"C{k}", lw=1, label=f"{r.name} LIPM bound")
     ax.set_theta_zero_location("N")  # type: ignore[attr-defined]
     ax.set_title("largest survived push [N s] (0 deg = forward, left to the left)", fontsize=9)
-    if any(r.pushes is not None for r in reports):
-        ax.legend(fontsize=6, loc="lower left", bbox_to_anchor=(1.0, 0.0))
+    ax.legend(fontsize=6, loc="lower left", bbox_to_anchor=(1.0, 0.0))
     return fig

@@ -76,7 +76,7 @@ class StandResult:
             "max_tilt_rad": self.max_tilt,
             "fall_tilt_rad": self.fall_tilt,
             "fell": self.fell,
-            "fall_time_s": self.t_fall if self.fell else None,
+            "t_fall_s": self.t_fall if self.fell else None,
         }
 
 

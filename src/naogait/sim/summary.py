@@ -10,18 +10,21 @@ from naogait.sim.config import SimConfig
 from naogait.sim.result import SimResult
 
 
-def run_label(cfg: SimConfig) -> dict[str, object]:
-    """How a walk was simulated, for every output that reports one: the loop ("open loop" or
-    "closed loop"), the servo model (and ``feedforward``: whether the servos got the torque
-    feedforward) and naogait's version."""
+def run_label(cfg: SimConfig, run: str = "") -> dict[str, object]:
+    """How a walk was simulated, for every output that reports one: the loop ("open loop",
+    "closed loop", or ``run`` when given: "engine"), the servo model (and ``feedforward``:
+    whether the servos got the torque feedforward), the sole, naogait's version and the
+    simulation model's digest (of its compiled MJCF)."""
+    from naogait.sim.model import sim_model
     from naogait.version import __version__
 
     return {
-        "run": "closed loop" if cfg.controller is not None else "open loop",
+        "run": run or ("closed loop" if cfg.controller is not None else "open loop"),
         "servos": "PD + torque feedforward" if cfg.feedforward else "PD (angles only)",
         "feedforward": cfg.feedforward,
         "sole": cfg.sole,
         "naogait": __version__,
+        "model_digest": sim_model(cfg.servo, cfg.timestep, sole_name=cfg.sole).digest,
     }
 
 
@@ -34,7 +37,7 @@ def sim_summary(r: SimResult, zmp_vs_model_rms: float | None = None) -> dict[str
         extra["zmp_contact_vs_model_rms_m"] = zmp_vs_model_rms
     return {
         "fell": r.fell,
-        "fall_time_s": r.t_fall if r.fell else None,
+        "t_fall_s": r.t_fall if r.fell else None,
         "distance_m": r.distance,
         "speed_m_s": r.speed,
         "lateral_deviation_m": r.lateral_deviation,
@@ -43,7 +46,7 @@ def sim_summary(r: SimResult, zmp_vs_model_rms: float | None = None) -> dict[str
         "final_pose": {
             "x_m": float(r.final_pose[0]),
             "y_m": float(r.final_pose[1]),
-            "yaw_deg": float(np.degrees(r.final_pose[2])),
+            "yaw_rad": float(r.final_pose[2]),
         },
         "energy_j": r.energy.total_energy,
         "charge_a_s": r.energy.total_charge,
