@@ -45,7 +45,10 @@ def test_compare_default_gaits_in_the_thesis_conditions(
     assert rows["aldebaran"]["thesis_gait"] == "aldebaran"
     assert "naoqisim" in info["explanation"] and "contact ZMP" in info["explanation"]
     page = (tmp_path / "index.html").read_text()
-    assert page.count("data:image/png;base64,") >= 6 and "Table 7.3" in page
+    assert page.count("data:image/png;base64,") == 2 and "Table 7.3" in page  # indices, charge
+    for name in rows:  # a card per gait: ZMP, joints, torques, energy, postures (no trials)
+        card = (tmp_path / "gaits" / f"{name}.html").read_text()
+        assert card.count("data:image/png;base64,") == 5
 
 
 def test_over_limit_names_the_saturating_motors() -> None:
