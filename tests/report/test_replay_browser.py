@@ -8,6 +8,7 @@ import os
 import shutil
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -41,6 +42,20 @@ def _robot_pixels(png: bytes) -> int:
     return int(((r > 0.45) & (r - b > 0.25) & (g < r - 0.1)).sum())
 
 
+def _open(p: Any, exe: str, errors: list[str], requests: list[str]) -> tuple[Any, Any]:
+    """Headless Chromium with software WebGL and a 1280 x 900 page that collects console
+    errors, page errors and every request."""
+    browser = p.chromium.launch(
+        executable_path=exe,
+        args=["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"],
+    )
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.on("request", lambda r: requests.append(r.url))
+    return browser, page
+
+
 @pytest.mark.slow
 def test_report_replay_in_chromium(tmp_path: Path) -> None:
     playwright = pytest.importorskip("playwright.sync_api")
@@ -52,14 +67,7 @@ def test_report_replay_in_chromium(tmp_path: Path) -> None:
     errors: list[str] = []
     requests: list[str] = []
     with playwright.sync_playwright() as p:
-        browser = p.chromium.launch(
-            executable_path=exe,
-            args=["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"],
-        )
-        page = browser.new_page(viewport={"width": 1280, "height": 900})
-        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.on("request", lambda r: requests.append(r.url))
+        browser, page = _open(p, exe, errors, requests)
         page.goto(page_file.as_uri())
         page.wait_for_function("window.naogaitReplay && window.naogaitReplay.ready")
         # it opens in view, playing in a loop
@@ -108,14 +116,7 @@ def test_report_folder_in_chromium(tmp_path: Path) -> None:
     requests: list[str] = []
     wide = "[...document.querySelectorAll('table')].filter(t => t.getBoundingClientRect().right > innerWidth + 1).length + (document.documentElement.scrollWidth > innerWidth ? 100 : 0)"  # noqa: E501
     with playwright.sync_playwright() as p:
-        browser = p.chromium.launch(
-            executable_path=exe,
-            args=["--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"],
-        )
-        page = browser.new_page(viewport={"width": 1280, "height": 900})
-        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.on("request", lambda r: requests.append(r.url))
+        browser, page = _open(p, exe, errors, requests)
         page.goto((tmp_path / "index.html").as_uri())
         page.wait_for_function("window.naogaitReplay && window.naogaitReplay.ready")
         verdict = page.locator("#verdict").bounding_box()

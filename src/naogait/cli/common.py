@@ -140,6 +140,25 @@ def to_json(obj: Any) -> str:
     return dump(obj)
 
 
+def add_trials(p: argparse.ArgumentParser, default: int, per: str = " per gait") -> None:
+    """``--trials N`` (0: no robustness) and ``--no-pushes`` of the comparing verbs."""
+    p.add_argument(
+        "--trials",
+        type=int,
+        default=default,
+        help=f"perturbed trials{per} (default {default}; 0: no robustness)",
+    )
+    p.add_argument("--no-pushes", action="store_true", help="skip the push-limit search")
+
+
+def check_trials(trials: int) -> None:
+    """``--trials`` within 0..MAX_TRIALS, or one line."""
+    from naogait.robustness.report import MAX_TRIALS
+
+    if not 0 <= trials <= MAX_TRIALS:
+        raise UsageError(f"--trials = {trials}: must be in 0..{MAX_TRIALS} (0: no robustness)")
+
+
 def add_json(p: argparse.ArgumentParser, what: str = "the summary") -> None:
     """``--json``: one unit per quantity across verbs (docs/report.md)."""
     p.add_argument(

@@ -13,6 +13,8 @@ from naogait.cli.common import (
     add_json,
     add_sim_args,
     add_threads,
+    add_trials,
+    check_trials,
     output_dir,
     sim_config,
     to_json,
@@ -33,13 +35,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--out", default="report", help="report directory (default report/)")
     add_threads(p)
-    p.add_argument(
-        "--trials",
-        type=int,
-        default=DEFAULT_TRIALS,
-        help=f"perturbed trials per gait (default {DEFAULT_TRIALS}; 0: no robustness)",
-    )
-    p.add_argument("--no-pushes", action="store_true", help="skip the push-limit search")
+    add_trials(p, DEFAULT_TRIALS)
     add_engine_flags(
         p,
         "add the online walk engine's row (docs/engine.md), walking at --velocity",
@@ -69,10 +65,8 @@ def run(args: argparse.Namespace) -> int:
         comparison_text,
         write_comparison,
     )
-    from naogait.robustness.report import MAX_TRIALS
 
-    if not 0 <= args.trials <= MAX_TRIALS:
-        raise UsageError(f"--trials must be in 0..{MAX_TRIALS} (0: no robustness trials)")
+    check_trials(args.trials)
     engine = _engine(args)
     folder = output_dir(args.out, args.force, "--out")
     result = compare(

@@ -10,20 +10,14 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from naogait.cli.common import UsageError, add_force, output_dir, to_json, write_dir
+from naogait.cli.common import add_force, add_trials, check_trials, output_dir, to_json, write_dir
 from naogait.report.defaults import DEFAULT_GAITS, DEFAULT_TRIALS
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default="build", help="model files and summary (created if missing)")
     p.add_argument("--report", default="report", help="comparison report directory")
-    p.add_argument(
-        "--trials",
-        type=int,
-        default=DEFAULT_TRIALS,
-        help=f"perturbed trials per gait (default {DEFAULT_TRIALS}; 0: no robustness)",
-    )
-    p.add_argument("--no-pushes", action="store_true", help="skip the push-limit search")
+    add_trials(p, DEFAULT_TRIALS)
     add_force(p)
 
 
@@ -35,12 +29,10 @@ def run(args: argparse.Namespace) -> int:
     from naogait.model.posture import posture
     from naogait.model.urdf import build_urdf
     from naogait.report.main_job import compare, comparison_text, write_comparison
-    from naogait.robustness.report import MAX_TRIALS
     from naogait.sim.checks import mdh_vs_mujoco, model_summary
     from naogait.sim.stand import stand
 
-    if not 0 <= args.trials <= MAX_TRIALS:
-        raise UsageError(f"--trials = {args.trials}: must be in 0..{MAX_TRIALS}")
+    check_trials(args.trials)
     out = output_dir(args.out, args.force, "--out")
     report = output_dir(args.report, args.force, "--report")
     out = write_dir(out)

@@ -7,7 +7,15 @@ from __future__ import annotations
 import argparse
 import sys
 
-from naogait.cli.common import add_force, add_seed, add_sim_args, add_threads, sim_config
+from naogait.cli.common import (
+    add_force,
+    add_seed,
+    add_sim_args,
+    add_threads,
+    add_trials,
+    check_trials,
+    sim_config,
+)
 from naogait.cli.outputs import output_file
 from naogait.report.defaults import DEFAULT_TRIALS
 
@@ -18,13 +26,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--out", metavar="PAGE.html", help="the page to write (default GAIT-card.html here)"
     )
     add_threads(p)
-    p.add_argument(
-        "--trials",
-        type=int,
-        default=DEFAULT_TRIALS,
-        help=f"perturbed trials (default {DEFAULT_TRIALS}; 0: no robustness)",
-    )
-    p.add_argument("--no-pushes", action="store_true", help="skip the push-limit search")
+    add_trials(p, DEFAULT_TRIALS, "")
     add_seed(p, "the perturbations")
     add_force(p)
     add_sim_args(p)
@@ -33,13 +35,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from naogait.cli.common import UsageError
     from naogait.files import write_atomic
     from naogait.report.compare_html import gait_file
-    from naogait.robustness.report import MAX_TRIALS
 
-    if not 0 <= args.trials <= MAX_TRIALS:
-        raise UsageError(f"--trials must be in 0..{MAX_TRIALS} (0: no robustness trials)")
+    check_trials(args.trials)
     name = Path(args.gait).stem if args.gait.endswith(".toml") else args.gait
     out = args.out or gait_file(f"{name}-card")
     page = output_file(out, args.force, "--out", (".html",), (args.gait,))

@@ -142,13 +142,15 @@ def shown(rows: list[Row], group: str) -> list[Column]:
     return [COLUMNS[0]] + [c for c in cols if any(c.text(r) != "-" for r in rows)]
 
 
+def tables(rows: list[Row]) -> list[tuple[str, list[Column]]]:
+    """The groups some row fills, each with its columns (the gait first)."""
+    return [(g, cols) for g in GROUPS if len(cols := shown(rows, g)) > 1]
+
+
 def html_tables(rows: list[Row]) -> str:
     """One sortable table per group (click a heading to sort; numbers sort as numbers)."""
     out = []
-    for group in GROUPS:
-        cols = shown(rows, group)
-        if len(cols) < 2:
-            continue
+    for group, cols in tables(rows):
         head = "".join(f"<th>{html.escape(c.heading())}</th>" for c in cols)
         body = "".join("<tr>" + "".join(_td(c, r) for c in cols) + "</tr>" for r in rows)
         out.append(
@@ -192,10 +194,7 @@ for (const t of document.querySelectorAll("table.sortable")) {
 def text_tables(rows: list[Row]) -> str:
     """The same tables as plain text (what ``naogait compare`` prints)."""
     out = []
-    for group in GROUPS:
-        cols = shown(rows, group)
-        if len(cols) < 2:
-            continue
+    for group, cols in tables(rows):
         cells = [[c.heading() for c in cols]] + [[c.text(r) for c in cols] for r in rows]
         widths = [max(len(row[k]) for row in cells) for k in range(len(cols))]
         out.append(group)
@@ -241,5 +240,6 @@ __all__ = [
     "html_tables",
     "json_row",
     "shown",
+    "tables",
     "text_tables",
 ]
