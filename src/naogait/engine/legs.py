@@ -6,7 +6,10 @@ These are the same algorithms as naogait's vectorised :mod:`naogait.kinematics.l
 :func:`naogait.kinematics.coupled_ik.solve_coupled` (the same chain, the same four knee-forward
 branches chosen by their distance to the joint limits, the same minimum-norm Gauss-Newton
 with finite differences, the torso's yaw relaxed near the floor), written for one sample, and
-tested equal to them to 1e-9 rad (tests/engine/test_legs.py). The robot's numbers come in a
+tested equal to them (tests/engine/test_legs.py: the leg IK to 1e-9 rad; the coupled IK to
+9e-9 rad in 99.9 % of engine-like poses, up to 1.3e-6 rad where the HipYawPitch mismatch to
+remove starts above 0.4 rad — both converge, on points of the redundant solution set the
+finite differences' rounding parts). The robot's numbers come in a
 ``body`` dict (:func:`naogait.engine.robot.body_spec`): ``hip_y``, ``hip_z``, ``thigh``,
 ``tibia`` [m], ``lower``/``upper`` (the 24 joints' ranges [rad], NAOqi order) and ``legs``
 (per side, the indices of HipYawPitch .. AnkleRoll among the 24). A rotation is a list of
