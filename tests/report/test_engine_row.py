@@ -4,6 +4,7 @@ misuse. Tolerances: exact (the row's own figures, recomputed)."""
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 
@@ -37,8 +38,13 @@ def test_the_engine_row_beside_a_gait() -> None:
     assert "survival" not in text_tables(c.rows)  # no trials, no column
     assert "energy per metre walked" in verdict(c.rows)
     assert "online walk engine" in c.explanation
-    page = html_report(c.runs, c.rows, c.robustness)
+    page = html_report(c.runs, c.rows, c.robustness, extra=c.extra_walks)
     assert "engine 0.07" in page and "online engine" in page
+    data = page.split('id="naogait-replay-data">', 1)[1].split("</script>", 1)[0]
+    walks = json.loads(data)  # the engine's walk is in the replay, with the steps it took
+    assert [w["name"] for w in walks] == ["aldebaran", "engine 0.07"]
+    assert walks[1]["duration"] == pytest.approx(eng["duration_s"], abs=0.05)
+    assert len(walks[1]["footprints"]) == eng["steps"]
     assert math.isfinite(float(eng["charge_a_s"]))  # type: ignore[arg-type]
 
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import html
 import re
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -129,10 +130,12 @@ def html_report(
     robust: list[RobustnessReport] | None = None,
     cfg: SimConfig | None = None,
     cards: bool = False,
+    extra: Sequence[dict[str, object]] = (),
 ) -> str:
     """The summary page: self-contained, or with ``cards`` a page of the report folder
     (:func:`naogait.report.main_job.write_comparison`) that links each gait's card in
-    ``gaits/`` and shares the 3D viewer's script (:data:`~naogait.report.replay_html.ASSET`)."""
+    ``gaits/`` and shares the 3D viewer's script (:data:`~naogait.report.replay_html.ASSET`).
+    ``extra``: replay data of walks that are not gaits (the engine's), after the gaits'."""
     from naogait.report.replay import replay_data
     from naogait.report.replay_html import ASSET, replay_section, three_version
 
@@ -166,7 +169,7 @@ def html_report(
 {verdict_html(rows)}
 {links}
 <h2>The walks in 3D</h2>
-{replay_section([replay_data(g, cfg=cfg) for g in runs], ASSET if cards else "")}
+{replay_section([*(replay_data(g, cfg=cfg) for g in runs), *extra], ASSET if cards else "")}
 <h2>The tables</h2>
 <p>δw* (7.4): the stability index of the thesis, from four ZMPs — the model ZMP (Newton-Euler
 on the planned motion), the simulated contact ZMP (where the ZMP physically is), the simulated

@@ -51,18 +51,27 @@ def engine_energy(r: EngineRun, cfg: SimConfig) -> Energy:
     return energy_from_steps(tau, w, cfg.timestep, cfg.motors, cfg.substeps)
 
 
+def engine_row_walk(
+    commands: Sequence[Command], params: EngineParams | None = None, cfg: SimConfig | None = None
+) -> EngineRun:
+    """The engine's walk of its row, recorded (the report's replay draws it)."""
+    return run_engine(commands, ROW_TIME + 0.5, params, cfg, record=True)
+
+
 def engine_row(
     commands: Sequence[Command],
     name: str,
     params: EngineParams | None = None,
     cfg: SimConfig | None = None,
+    run: EngineRun | None = None,
 ) -> dict[str, object]:
-    """The comparison's row of the engine following ``commands`` for :data:`ROW_TIME`."""
+    """The comparison's row of the engine following ``commands`` for :data:`ROW_TIME` (its
+    walk ``run`` when it has been simulated already: :func:`engine_row_walk`)."""
     from naogait.engine.export_checks import saturation
 
     cfg = cfg or SimConfig()
     params = params or EngineParams()
-    r = run_engine(commands, ROW_TIME + 0.5, params, cfg)
+    r = run or engine_row_walk(commands, params, cfg)
     w = r.walk(0, cfg)
     e = engine_energy(r, cfg)
     x, y, yaw = w.final_pose
@@ -95,4 +104,4 @@ def engine_row(
     return row
 
 
-__all__ = ["PLANNED_ONLY", "ROW_TIME", "engine_energy", "engine_row"]
+__all__ = ["PLANNED_ONLY", "ROW_TIME", "engine_energy", "engine_row", "engine_row_walk"]

@@ -20,13 +20,15 @@ from naogait.sim.config import SimConfig
 @dataclass(frozen=True)
 class Comparison:
     """The runs, the table (one row per gait), the explanation and the robustness reports of
-    a comparison (empty when no trials were asked)."""
+    a comparison (empty when no trials were asked); the simulation settings; and the replay
+    data of the walks that are not gaits (the engine's: :mod:`naogait.report.replay`)."""
 
     runs: list[GaitRun]
     rows: list[dict[str, object]]
     explanation: str
     robustness: list[RobustnessReport]
     cfg: SimConfig | None = None
+    extra_walks: tuple[dict[str, object], ...] = ()
 
 
 def compare(
@@ -50,10 +52,12 @@ def compare(
             rep = robustness(g.prepared, trials, seed, None, cfg, threads, pushes, progress)
             reports.append(rep)
             row |= robustness_columns(rep)
+    walks: list[dict[str, object]] = []
     if engine is not None:
-        rows.append(_engine_row(engine, cfg, threads, trials, pushes, seed, progress, reports))
+        row = _engine_row(engine, cfg, threads, trials, pushes, seed, progress, reports, walks)
+        rows.append(row)
     text = " ".join(t for t in (explanation(rows), verdict(rows)) if t)
-    return Comparison(runs, rows, text, reports, cfg)
+    return Comparison(runs, rows, text, reports, cfg, tuple(walks))
 
 
 #: The engine's entry in a comparison: its commands, parameters and name.
@@ -69,13 +73,18 @@ def _engine_row(
     seed: int,
     progress: Callable[[str], None] | None,
     reports: list[RobustnessReport],
+    walks: list[dict[str, object]],
 ) -> dict[str, object]:
-    """The engine's row (and its robustness report, appended to ``reports``)."""
+    """The engine's row (its robustness report appended to ``reports``, its walk's replay
+    to ``walks``)."""
     from naogait.engine.evaluate import engine_robustness
-    from naogait.report.engine_row import engine_row
+    from naogait.report.engine_row import engine_row, engine_row_walk
+    from naogait.report.replay import engine_replay_data
 
     commands, params, name = engine
-    row = engine_row(commands, name, params, cfg)
+    r = engine_row_walk(commands, params, cfg)
+    row = engine_row(commands, name, params, cfg, r)
+    walks.append(engine_replay_data(r, name, cfg))
     if trials > 0:
         rep = engine_robustness(
             commands, trials, seed, None, params, cfg, threads, pushes, progress, name
@@ -117,7 +126,8 @@ def write_comparison(c: Comparison, folder: str | Path) -> list[Path]:
     ]
     return [
         write_atomic(
-            out / "index.html", html_report(c.runs, c.rows, c.robustness, c.cfg, cards=True)
+            out / "index.html",
+            html_report(c.runs, c.rows, c.robustness, c.cfg, cards=True, extra=c.extra_walks),
         ),
         write_atomic(out / ASSET, replay_asset()),
         *written,
