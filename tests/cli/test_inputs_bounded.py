@@ -154,9 +154,10 @@ def test_a_fallen_walk_has_no_delta_w(capsys: pytest.CaptureFixture[str], tmp_pa
     assert fell["fell"] and fell["delta_w_sim_R_mm"] is None and fell["delta_w_fsr_L_mm"] is None
     assert fell["delta_w_model_R_mm"] > 0  # the model's index is of the plan, not the walk
     assert rows["aldebaran"]["delta_w_sim_R_mm"] > 0
-    assert main([*argv, "--no-pushes", "--force"]) == 0
+    one = ["compare", "elementary", "--out", str(out), "--trials", "0", "--no-pushes", "--force"]
+    assert main(one) == 0  # the text: the fallen walk's fall time, no delta_w* of the walk
     table = capsys.readouterr().out
-    assert "elementary" in table and "fell" in table
+    assert f"at {fell['t_fall_s']:.2f} s" in table
 
 
 def test_outputs_label_the_run(capsys: pytest.CaptureFixture[str]) -> None:

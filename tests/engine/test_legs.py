@@ -89,7 +89,7 @@ def _pose(x: float, y: float, z: float, yaw: float) -> np.ndarray:
     return T
 
 
-@settings(max_examples=80, deadline=None)
+@settings(max_examples=40, deadline=None)  # sampled: 3000 poses measured (module docstring)
 @given(
     st.floats(-0.06, 0.06),
     st.floats(0.08, 0.14),

@@ -125,6 +125,9 @@ def test_report_folder_in_chromium(tmp_path: Path) -> None:
         assert page.locator("table.verdict tbody tr").count() >= 4
         assert page.evaluate(wide) == 0
         page.screenshot(path=str(ARTIFACTS / "report_summary.png"), full_page=True)
+        page.set_viewport_size({"width": 900, "height": 900})  # narrow: tables scroll inside
+        assert page.evaluate(wide) == 0
+        page.set_viewport_size({"width": 1280, "height": 900})
         # sort the walk's table by speed, twice: fast first, then last
         table = page.locator("table.sortable").first
         head = table.locator("th", has_text="speed")

@@ -19,10 +19,11 @@ from naogait.report.verdict import verdict_html
 from naogait.robustness.report import RobustnessReport
 from naogait.sim.config import SimConfig
 
-#: The pages' style: tables that wrap inside the page, figures that shrink to it.
+#: The pages' style: tables that fit the page (or scroll inside it), figures that shrink.
 PAGE_STYLE = (
     "body{font-family:sans-serif;max-width:1200px;margin:auto;padding:0 12px;line-height:1.4}"
-    "table.naogait-table{border-collapse:collapse;margin:6px 0 14px;max-width:100%}"
+    "table.naogait-table{border-collapse:collapse;margin:6px 0 14px;max-width:100%;"
+    "display:block;overflow-x:auto}"  # a narrow window scrolls the table, not the page
     "table.naogait-table td,table.naogait-table th{border:1px solid #bbb;padding:3px 7px;"
     "font-size:13px;text-align:right}"
     "table.naogait-table td:first-child,table.naogait-table th{text-align:left}"
