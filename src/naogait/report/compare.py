@@ -1,6 +1,7 @@
 """The main job: simulate and compare gaits (thesis chapter 7): runs, table, explanation.
 
-The self-contained HTML report is :mod:`naogait.report.compare_html`.
+The summary page is :mod:`naogait.report.compare_html`, a gait's card
+:mod:`naogait.report.gait_page`.
 """
 
 from __future__ import annotations

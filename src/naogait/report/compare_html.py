@@ -1,7 +1,8 @@
 """The report's summary page (``report/index.html``): the verdict first, then the 3D replay,
 the tables (grouped, sortable, in words and units), the findings in short paragraphs and the
 figures that compare the gaits; each gait's card (:mod:`naogait.report.gait_page`) is linked.
-Self-contained: the figures are embedded palette PNGs, the replay packed."""
+The figures are embedded palette PNGs, the replay packed; inside a report folder the 3D
+viewer's script is shared (``assets/``), alone the page inlines it."""
 
 from __future__ import annotations
 
