@@ -31,10 +31,17 @@ def zmp_card_figure(g: GaitRun) -> Figure:
     return fig
 
 
-def _grid(fig: Figure, names: tuple[str, ...]) -> list:  # type: ignore[type-arg]
+def _grid(names: tuple[str, ...]) -> tuple[Figure, list]:  # type: ignore[type-arg]
+    """A 11 x 3.6-inch figure of 6 panels a row, laid out once by hand (the constrained layout
+    of 12 panels took 0.45 s of the 1.1 s a figure)."""
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(11.0, 3.6), dpi=100)
     cols = 6
     rows = -(-len(names) // cols)
-    return [fig.add_subplot(rows, cols, k + 1) for k in range(len(names))]
+    axes = [fig.add_subplot(rows, cols, k + 1) for k in range(len(names))]
+    fig.subplots_adjust(left=0.04, right=0.99, bottom=0.08, top=0.84, wspace=0.38, hspace=0.5)
+    return fig, axes
 
 
 def legs_figure(g: GaitRun) -> Figure:
@@ -42,8 +49,8 @@ def legs_figure(g: GaitRun) -> Figure:
     where the motion comes within 30 deg of them."""
     jt, r = g.joints, g.sim
     names = tuple(c.LEG_JOINTS["left"]) + tuple(c.LEG_JOINTS["right"])
-    fig = new_figure(11.0, 3.6)
-    for ax, name in zip(_grid(fig, names), names, strict=True):
+    fig, axes = _grid(names)
+    for ax, name in zip(axes, names, strict=True):
         j = c.JOINT_INDEX[name]
         plan, sim = np.degrees(jt.q[:, j]), np.degrees(r.q[:, j])
         ax.plot(jt.t, plan, lw=1.0, label="planned")
@@ -63,8 +70,8 @@ def torques_figure(g: GaitRun, cfg: SimConfig | None = None) -> Figure:
     feedforward) against each servo's limit (dashed red, +-)."""
     servo = (cfg or SimConfig()).servo
     tau = motor_torques(g.joints, *servo_arrays(servo))
-    fig = new_figure(11.0, 3.6)
-    for ax, name in zip(_grid(fig, LEG_MOTORS), LEG_MOTORS, strict=True):
+    fig, axes = _grid(LEG_MOTORS)
+    for ax, name in zip(axes, LEG_MOTORS, strict=True):
         k = c.MOTOR_NAMES.index(name)
         limit = servo.joint_torque_limit(name)
         ax.plot(g.joints.t, tau[:, k], lw=1.0)
