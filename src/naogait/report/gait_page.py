@@ -12,7 +12,7 @@ from dataclasses import fields
 
 from naogait.gait.params import STAGED_FIELDS, GaitParams, Staged
 from naogait.pipeline import GaitRun
-from naogait.report.columns import GROUPS, Row, shown
+from naogait.report.columns import Row, tables
 from naogait.report.figures import img_tag
 from naogait.robustness.report import RobustnessReport
 from naogait.sim.config import SimConfig
@@ -84,13 +84,11 @@ def parameters_html(p: GaitParams) -> str:
     )
 
 
-def figures_html(row: Row, cfg: SimConfig | None = None) -> str:
+def figures_html(row: Row) -> str:
     """The row's figures as one two-column table per group (heading, value)."""
     out = []
-    for group in GROUPS:
-        cols = shown([row], group)[1:]
-        if not cols:
-            continue
+    for group, cols in tables([row]):
+        cols = cols[1:]  # the gait is the page's title
         body = "".join(
             f"<tr><th>{html.escape(c.heading())}</th><td>{html.escape(c.text(row))}</td></tr>"
             for c in cols
@@ -153,7 +151,7 @@ def gait_page(
 {link}<h1>{html.escape(g.name)}: gait card</h1>
 <p>{html.escape(g.description)}</p>
 <p class="conditions">{html.escape(conditions)}</p>
-<h2>Figures</h2>{figures_html(row, cfg)}
+<h2>Figures</h2>{figures_html(row)}
 <h2>Parameters</h2>{parameters_html(g.traj.params)}
 {body}
 </body></html>
