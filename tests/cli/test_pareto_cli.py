@@ -30,6 +30,8 @@ def test_nsga2_writes_front_and_best_gaits_and_resumes(
     assert (out / "front.png").stat().st_size > 10_000
     html = (out / "front.html").read_text()
     assert "<table" in html and "data:image/png;base64" in html
+    # headings in words and units, the parameters in the thesis's units
+    assert "speed [m/s]" in html and "cruise step duration [s]" in html and "speed_m_s" not in html
     lines = (out / "results.jsonl").read_text().splitlines()
     assert main(argv) == 0  # resume: every point read back
     again = json.loads(capsys.readouterr().out)

@@ -13,6 +13,28 @@ from naogait.report.figures import new_figure, png_bytes
 
 #: Reference points drawn on the figure: (label, speed [m/s], delta_w* [mm], CoT).
 Reference = tuple[str, float, float, float | None]
+#: The front table's objective columns in words and units.
+HEADINGS = {
+    "index": "point",
+    "speed_m_s": "speed [m/s]",
+    "delta_w_mm": "δw* [mm]",
+    "cost_of_transport": "cost of transport [-]",
+    "survival": "survival [share of trials]",
+    "energy_j": "energy [J]",
+}
+
+
+def heading(key: str) -> str:
+    """A front-table column in words and units: an objective, or a gait parameter in the
+    thesis's units (:data:`naogait.report.gait_page.PARAMETERS`)."""
+    from naogait.report.gait_page import PARAMETERS
+
+    if key in HEADINGS:
+        return HEADINGS[key]
+    if key in PARAMETERS:
+        label, unit = PARAMETERS[key]
+        return f"{label} [{unit}]" if unit else label
+    return key
 
 
 def front_rows(res: ParetoResult) -> list[dict[str, object]]:
@@ -101,8 +123,10 @@ def pareto_html(
             return "-"
         return html.escape(str(v))
 
+    from naogait.report.columns import SORT_SCRIPT
+
     img = base64.b64encode(png_bytes(fig)).decode()
-    head = "".join(f"<th>{html.escape(c)}</th>" for c in cols)
+    head = "".join(f"<th>{html.escape(heading(c))}</th>" for c in cols)
     body = "".join(
         "<tr>" + "".join(f"<td>{cell(r.get(c))}</td>" for c in cols) + "</tr>" for r in rows
     )
@@ -121,10 +145,11 @@ td,th{{border:1px solid #ccc;padding:3px 6px;text-align:right}}</style></head><b
 <p>Method {html.escape(res.method)}, seed {res.seed}; objectives {html.escape(objectives)};
 constraints {html.escape(constraints)}; {html.escape(budget_text)}.</p>
 <img alt="Pareto front" src="data:image/png;base64,{img}"/>
-<h2>The front ({len(rows)} gaits)</h2><table><tr>{head}</tr>{body}</table>
-<h2>Reference gaits</h2><table><tr><th>gait</th><th>speed_m_s</th><th>delta_w_mm</th>
-<th>cost_of_transport</th></tr>{refs}</table></body></html>
+<h2>The front ({len(rows)} gaits; click a heading to sort)</h2>
+<table class="sortable"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>
+<h2>Reference gaits</h2><table><tr><th>gait</th><th>speed [m/s]</th><th>δw* [mm]</th>
+<th>cost of transport [-]</th></tr>{refs}</table>{SORT_SCRIPT}</body></html>
 """
 
 
-__all__ = ["front_rows", "pareto_figure", "pareto_html"]
+__all__ = ["HEADINGS", "front_rows", "heading", "pareto_figure", "pareto_html"]
