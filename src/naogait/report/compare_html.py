@@ -43,12 +43,11 @@ def gait_file(name: str) -> str:
 def conditions(rows: list[dict[str, object]], cfg: SimConfig | None = None) -> str:
     """How the walks were simulated: each gait's run (open loop, closed loop, engine), the
     servos, the sole, naogait's version and the simulation model's digest."""
-    from naogait.sim.model import sim_model
-    from naogait.version import __version__
+    from naogait.sim.summary import run_label
 
     if not rows:
         return ""
-    cfg = cfg or SimConfig()
+    label = run_label(cfg or SimConfig())
     r = rows[0]
     servos = (
         "PD servos + torque feedforward (ideal tracking)"
@@ -57,10 +56,9 @@ def conditions(rows: list[dict[str, object]], cfg: SimConfig | None = None) -> s
     )
     sole = "the measured sole outline" if r.get("sole") == "measured" else "the thesis's rectangle"
     runs = sorted({str(x.get("run")) for x in rows})
-    model = sim_model(cfg.servo, cfg.timestep, sole_name=cfg.sole).digest
     return (
-        f"Simulated: {', '.join(runs)}; {servos}; {sole}; naogait {__version__}, "
-        f"simulation model {model}."
+        f"Simulated: {', '.join(runs)}; {servos}; {sole}; naogait {label['naogait']}, "
+        f"simulation model {label['model_digest']}."
     )
 
 

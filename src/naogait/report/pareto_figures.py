@@ -9,7 +9,7 @@ import math
 from matplotlib.figure import Figure
 
 from naogait.optimize.pareto import ParetoResult, Point
-from naogait.report.figures import new_figure, png_bytes
+from naogait.report.figures import new_figure
 
 #: Reference points drawn on the figure: (label, speed [m/s], delta_w* [mm], CoT).
 Reference = tuple[str, float, float, float | None]
@@ -110,9 +110,10 @@ def pareto_figure(res: ParetoResult, references: list[Reference] | None = None) 
 
 
 def pareto_html(
-    res: ParetoResult, fig: Figure, budget_text: str, references: list[Reference] | None = None
+    res: ParetoResult, png: bytes, budget_text: str, references: list[Reference] | None = None
 ) -> str:
-    """A page with the figure, the front's table and the reference gaits."""
+    """A page with the figure (``png``: :func:`pareto_figure` rendered once, also written as
+    ``front.png``), the front's table and the reference gaits."""
     rows = front_rows(res)
     cols = list(rows[0]) if rows else ["index"]
 
@@ -125,7 +126,7 @@ def pareto_html(
 
     from naogait.report.columns import SORT_SCRIPT
 
-    img = base64.b64encode(png_bytes(fig)).decode()
+    img = base64.b64encode(png).decode()
     head = "".join(f"<th>{html.escape(heading(c))}</th>" for c in cols)
     body = "".join(
         "<tr>" + "".join(f"<td>{cell(r.get(c))}</td>" for c in cols) + "</tr>" for r in rows

@@ -68,8 +68,8 @@ def write_front(
         )
         for k, p in best.items()
     }
-    page = pareto_html(res, fig, summary, references)
-    png = png_bytes(fig)
+    png = png_bytes(fig)  # rendered once: the file and the page
+    page = pareto_html(res, png, summary, references)
     write_atomic(out / "front.json", to_json(info))
     write_atomic_bytes(out / "front.png", png)
     write_atomic(out / "front.html", page)
