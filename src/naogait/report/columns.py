@@ -21,7 +21,7 @@ Row = dict[str, object]
 class Column:
     """One column: ``key`` of the row (``KEY_R_mm``/``KEY_L_mm`` for a ``pair``), heading
     ``label`` in words, ``unit`` ("" for none), ``group``, ``digits`` after the point and
-    ``scale`` (the shown value = row value x scale: fractions as %, radians as degrees)."""
+    ``scale`` (the shown value = row value x scale: fractions as %)."""
 
     key: str
     label: str
@@ -37,8 +37,7 @@ class Column:
     def value(self, r: Row) -> float | None:
         """The shown number (a pair's mean), or None (missing, or the walk fell)."""
         if self.pair:
-            a, b = r.get(f"{self.key}_R_mm"), r.get(f"{self.key}_L_mm")
-            return None if a is None or b is None else 0.5 * (_f(a) + _f(b))
+            return pair_mean(r, self.key)
         v = r.get(self.key)
         if isinstance(v, bool) or not isinstance(v, int | float):
             return None
@@ -66,6 +65,13 @@ class Column:
 
 def _f(v: object) -> float:
     return float(v)  # type: ignore[arg-type]
+
+
+def pair_mean(r: Row, key: str) -> float | None:
+    """The mean of a right/left pair ``KEY_R_mm``, ``KEY_L_mm`` [mm], None when one is
+    missing (a walk that fell has no simulated δw*)."""
+    a, b = r.get(f"{key}_R_mm"), r.get(f"{key}_L_mm")
+    return None if a is None or b is None else 0.5 * (_f(a) + _f(b))
 
 
 def _survival(r: Row) -> str:
@@ -239,6 +245,7 @@ __all__ = [
     "columns_json",
     "html_tables",
     "json_row",
+    "pair_mean",
     "shown",
     "tables",
     "text_tables",

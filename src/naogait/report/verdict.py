@@ -13,7 +13,7 @@ from __future__ import annotations
 import html
 from dataclasses import dataclass
 
-Row = dict[str, object]
+from naogait.report.columns import Row, pair_mean
 
 #: key of the rows (R/L pairs by their stem), label, better, unit, digits.
 CRITERIA: tuple[tuple[str, str, str, str, int], ...] = (
@@ -66,8 +66,7 @@ def value(r: Row, key: str) -> float | None:
     if r.get("fell"):
         return None
     if f"{key}_R_mm" in r:
-        a, b = r.get(f"{key}_R_mm"), r.get(f"{key}_L_mm")
-        return None if a is None or b is None else 0.5 * (float(a) + float(b))  # type: ignore[arg-type]
+        return pair_mean(r, key)
     if key == "weakest_push":
         pushes = [r.get(f"max_push_{d}_Ns") for d in ("forward", "backward", "left", "right")]
         return None if None in pushes else min(float(p) for p in pushes)  # type: ignore[arg-type]
