@@ -43,8 +43,23 @@ def show(value: object) -> str:
     return str(value)
 
 
+def _rebuilt(
+    kind: type[NaogaitError], args: tuple[object, ...], state: dict[str, object]
+) -> NaogaitError:
+    error = kind.__new__(kind)
+    Exception.__init__(error, *args)
+    error.__dict__.update(state)
+    return error
+
+
 class NaogaitError(Exception):
-    """Root of every error raised on purpose by naogait."""
+    """Root of every error raised on purpose by naogait.
+
+    Every one pickles with its message and data (an error raised in a worker process reaches
+    the caller as itself), whatever its subclass's constructor takes."""
+
+    def __reduce__(self) -> tuple[object, ...]:
+        return (_rebuilt, (type(self), self.args, dict(self.__dict__)))
 
 
 def expect(value: object, types: type | tuple[type, ...], name: str) -> None:

@@ -26,16 +26,31 @@ current (docs/simulation.md, "Energy and currents").
 
 from __future__ import annotations
 
+import copyreg
 import math
 from dataclasses import dataclass, field
 from types import MappingProxyType
-from typing import Final, Literal
+from typing import Any, Final, Literal
 
 import numpy as np
 
 from naogait.errors import ParameterError
 from naogait.model import constants as c
 from naogait.model.profile import JointServo
+
+
+def _mappingproxy(d: dict[Any, Any]) -> MappingProxyType[Any, Any]:
+    return MappingProxyType(d)
+
+
+def _reduce_mappingproxy(m: MappingProxyType[Any, Any]) -> tuple[Any, tuple[dict[Any, Any]]]:
+    return _mappingproxy, (dict(m),)
+
+
+# The servo model holds read-only tables (MappingProxyType), which pickle cannot send to a
+# worker process by default (the optimiser's, the engine's WorldPool): send them as the dict
+# they wrap.
+copyreg.pickle(MappingProxyType, _reduce_mappingproxy)
 
 #: Estimated rotor inertia of the Nao's DC motors [kg m^2] (order of a 17-22 mm coreless motor).
 ROTOR_INERTIA: Final = 2.5e-8

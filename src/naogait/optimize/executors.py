@@ -12,14 +12,12 @@ Multi-node use: docs/optimization.md, "On a cluster".
 
 from __future__ import annotations
 
-import copyreg
 import math
 import signal
 import socket
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
-from types import MappingProxyType
 from typing import Any, Protocol
 
 from naogait.errors import DependencyError, ParameterError
@@ -86,19 +84,6 @@ class LocalExecutor:
             pool.shutdown(wait=False, cancel_futures=True)
         else:
             pool.shutdown(cancel_futures=True)
-
-
-def _mappingproxy(d: dict[Any, Any]) -> MappingProxyType[Any, Any]:
-    return MappingProxyType(d)
-
-
-def _reduce_mappingproxy(m: MappingProxyType[Any, Any]) -> tuple[Any, tuple[dict[Any, Any]]]:
-    return _mappingproxy, (dict(m),)
-
-
-# Settings hold read-only tables (MappingProxyType), which pickle cannot send to a worker
-# process by default: send them as the dict they wrap.
-copyreg.pickle(MappingProxyType, _reduce_mappingproxy)
 
 
 def _quiet_worker() -> None:
