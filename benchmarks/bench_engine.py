@@ -10,8 +10,11 @@ All in one run, on the same machine, best of ``--repeats``:
    the robot's whole tick (``EngineRobot.tick``: the estimate, the core, the coupled IK, the
    gyro damping: what ``export --engine`` runs every 10 ms) on a simulated walk's readings;
 2. one world: a 10-s engine walk at 0.1 m/s against open-loop ``simulate`` of ``--gait``;
-3. ``--worlds`` worlds on ``--threads`` threads: ``engine_walk(worlds=...)`` against
-   ``simulate_batch`` of as many copies of the gait; goal: engine / open >= 0.5.
+3. ``--worlds`` worlds on ``--threads`` cores: ``simulate_batch`` of as many copies of the
+   gait on that many threads, against the engine's batch on as many threads
+   (``engine_walk(worlds=..., threads=...)``) and over as many worker processes
+   (``WorldPool.walk``, what ``robustness --engine`` and ``pushes --engine`` run; the pool
+   started before the timing, its start printed apart); goal: engine / open >= 0.5.
 
 Throughput = simulated seconds per wall second. Timings on this machine vary by about 30 %.
 """
@@ -33,6 +36,7 @@ from naogait.engine.core import WalkEngine
 from naogait.engine.motion import EngineMotion, straight
 from naogait.engine.params import EngineParams
 from naogait.engine.run import engine_model, engine_walk
+from naogait.engine.shard import WorldPool
 from naogait.pipeline import prepare
 from naogait.sim.config import SimConfig
 from naogait.sim.playback import simulate, simulate_batch
@@ -99,14 +103,23 @@ def main() -> None:
     t_eb = best(
         lambda: engine_walk(straight(0.1), WALK, worlds=n, threads=th, sim=sim), args.repeats
     )
-    rb_open, rb_eng = n * walk / t_ob, n * WALK / t_eb
-    print(f"3. {n} worlds, {th} threads (simulated s per wall s):")
-    print(f"   simulate_batch                 {rb_open:6.1f}x")
+    t0 = time.perf_counter()
+    with WorldPool(th) as pool:
+        pool.walk(straight(0.1), 1.0, worlds=th, sim=sim)  # the workers up
+        t_start = time.perf_counter() - t0
+        t_pool = best(lambda: pool.walk(straight(0.1), WALK, worlds=n, sim=sim), args.repeats)
+    rb_open, rb_eng, rb_pool = n * walk / t_ob, n * WALK / t_eb, n * WALK / t_pool
+    print(f"3. {n} worlds on {th} cores (simulated s per wall s):")
+    print(f"   simulate_batch, {th} threads             {rb_open:6.1f}x")
     print(
-        f"   engine_walk(worlds={n})         {rb_eng:6.1f}x  engine/open "
-        f"{rb_eng / rb_open:.2f} (goal >= 0.5)"
+        f"   engine_walk, {th} threads                {rb_eng:6.1f}x  engine/open "
+        f"{rb_eng / rb_open:.2f}"
     )
-    assert math.isfinite(rb_eng)
+    print(
+        f"   WorldPool({th}).walk, {th} processes      {rb_pool:6.1f}x  engine/open "
+        f"{rb_pool / rb_open:.2f} (goal >= 0.5; the pool's start {t_start:.1f} s, once per run)"
+    )
+    assert math.isfinite(rb_pool)
 
 
 if __name__ == "__main__":

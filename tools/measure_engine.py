@@ -2,8 +2,8 @@
 push limits, and the command sequence of issue 29.
 
 Usage: .venv/bin/python tools/measure_engine.py [speeds] [trials] [pushes] [sequence]
-(all by default; on this project's 2-core machine speeds take ~1 min, trials ~6 min, pushes
-~5 min, the sequence ~20 s). Prints ``key = value`` lines (tools/docs_figures.py's engine group
+(all by default; on this project's 2-core machine 2 min 23 s in all: the trials and pushes
+over two worker processes). Prints ``key = value`` lines (tools/docs_figures.py's engine group
 reads the same functions).
 """
 

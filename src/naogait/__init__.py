@@ -148,6 +148,7 @@ _API = {
     "export_excitation": ("naogait.export.excitation", "export_excitation"),
     "engine_trials": ("naogait.engine.evaluate", "engine_trials"),
     "engine_pushes": ("naogait.engine.pushes", "engine_pushes"),
+    "WorldPool": ("naogait.engine.shard", "WorldPool"),
 }
 
 #: The public names: those of :data:`_API` and the version (one list: this table).

@@ -1,6 +1,7 @@
 """Compile naogait's numba kernels into their on-disk cache (``python -m naogait.warmup``).
 
-The kernels (``dynamics/kernel.py``, ``sim/fsr.py``, ``sim/sensing.py``) are compiled on
+The kernels (``dynamics/kernel.py``, ``sim/fsr.py``, ``sim/sensing.py``,
+``engine/legs_kernel.py``) are compiled on
 first use and cached beside their modules (``cache=True``); ``make`` runs this once after
 installing so that the first simulation of every later process (a verb, a test worker)
 loads them instead of compiling them. Prints what it did and how long it took.
@@ -20,6 +21,9 @@ def main() -> None:
     from naogait.sim.config import SimConfig
 
     run("elementary", SimConfig(controller=ControllerConfig()))  # the sensors of the simulator loop
+    from naogait.engine.motion import EngineMotion, straight
+
+    EngineMotion(straight(0.0), 0.1)  # the engine's IK of many worlds
     print(f"naogait: numba kernels compiled and cached in {time.perf_counter() - t0:.1f} s")
 
 

@@ -135,3 +135,17 @@ def _plain(
 
     side = "left" if left else "right"
     return legs.coupled_ik(rp(T_t), rp(T_s), rp(T_f), side, grounded, BODY)
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.floats(-3.2, 3.2), st.floats(-1.6, 1.6), st.floats(-3.2, 3.2),
+       st.lists(st.floats(-1.0, 1.0), min_size=3, max_size=3))  # fmt: skip
+def test_rotate_zyx_is_the_matrix_product(
+    yaw: float, pitch: float, roll: float, v: list[float]
+) -> None:
+    """Rz Ry Rx v one axis at a time = the product of the three matrices (1e-15)."""
+    R = legs.mul(legs.mul(legs.rz(yaw), legs.ry(pitch)), legs.rx(roll))
+    assert (
+        np.abs(np.array(legs.rotate_zyx(yaw, pitch, roll, v)) - np.array(legs.apply(R, v))).max()
+        < 1e-15
+    )

@@ -1,7 +1,8 @@
 """``export --engine``: the folder holds the engine's robot code byte for byte; the script
 runs it on a fake NAOqi backed by the MuJoCo Nao and sends, for the sensor stream it read,
 the targets of the robot code (1e-12 rad: the same code) and of the simulation's engine
-(1e-8 rad: its vectorised IK, tests/engine/test_legs.py); it walks as the simulation does;
+(1e-12 rad: its IK is the robot's compiled, tests/engine/test_legs_kernel.py); it walks as the
+simulation does;
 the export refuses what it must, and the script aborts an overrunning loop. (Each of the
 guard's robot-side checks: tests/export/test_robot_scripts.py.)"""
 
@@ -102,7 +103,7 @@ def test_the_script_runs_the_engine_and_walks_as_simulated(
     log = read_log(log_file)
     assert len(log) == round(spec["duration"] / 0.01) == fake.commands
     assert _replay(spec, walk, log) < 1e-12  # the same code, the same targets
-    assert _simulated(spec, log) < 1e-8  # the simulation's engine: its vectorised IK
+    assert _simulated(spec, log) < 1e-12  # the simulation's engine: the robot's IK compiled
     # and it walks as the export's simulation of it (the sensing delay modelled, PD servos)
     params = EngineParams(**{**spec["params"], "latency": fake.sensor_delay})
     sim = run_engine([tuple(x) for x in spec["commands"]], spec["duration"], params)  # type: ignore[misc]

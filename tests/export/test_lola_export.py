@@ -5,7 +5,7 @@ ALMemory view of LoLA's sensor map (exact indices); the three exports run on a f
 backed by the MuJoCo V6 (tests/export/fake_lola.py) in lockstep at the 12-ms cycle: the open
 loop sends walk.json's angles at LoLA's clock, the controller and the engine the targets
 their robot code gives for the logged sensor stream (1e-12 rad: the same code) and the
-simulation's engine the same (1e-8 rad: its vectorised IK); the walks walk as simulated on
+simulation's engine the same (1e-12 rad: the robot's IK compiled); the walks walk as simulated on
 the V6 (5 cm); the refusals before anything moves (a hot, a flat-battery, a lifted robot, a
 changed file), the aborts (an overrunning loop, a fall) ending in the crouch with the
 stiffness off; and what the export itself refuses (one line, exit 2, nothing written).
@@ -278,7 +278,7 @@ def test_the_engine_runs_its_robot_code_and_the_simulations_at_12_ms(
         a = np.array([r[1:25]])
         s = Sensors(q, np.c_[a[:, 14:16], [[0.0]]], a[:, 12:14], np.zeros((1, 3)), a[:, 16:24])
         sim = max(sim, float(np.abs(m.tick(s, np.array([r[0]])).q[0, 0] - row[11:35]).max()))
-    assert same < 1e-12 and sim < 1e-8
+    assert same < 1e-12 and sim < 1e-12
     assert fake.torso[-1][0] - fake.torso[0][0] > 0.15  # it walked forward, and stopped
 
 

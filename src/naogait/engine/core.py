@@ -118,6 +118,8 @@ class WalkEngine:
         self.measured = False
         self.speed_fix = [0.0, 0.0]
         self.caught = False
+        self._step_key = None  # type: tuple[object, ...] | None
+        self._step = None  # type: tuple[list[float], tuple[float, float], tuple[float, float]] | None
 
     def command(self, vx, vy, turn):
         # type: (float, float, float) -> list[str]
@@ -202,13 +204,20 @@ class WalkEngine:
         st = self.feet[self.stance]
         w = self.omega
         left_t = max(self.T - self.t_step, 0.0)
-        nominal = self._nominal(swing, st)
+        # the nominal step and its DCM offset change only with the stance sole and the command
+        c, f = self.cmd, self.speed_fix
+        key = (swing, st[0], st[1], st[2], c[0], c[1], c[2], f[0], f[1], self.goal is None)
+        step = self._step
+        if step is None or key != self._step_key:
+            nominal = self._nominal(swing, st)
+            zero = self._point(swing, [0.0, 0.0, nominal[2]])
+            step = (nominal, self._offset(swing, nominal), zero)
+            self._step_key, self._step = key, step
+        nominal, (bx, by), zero = step
         xi = [self.c[i] + self.v[i] / w for i in range(2)]
         grow = math.exp(w * left_t)
         xi_T = [self.zmp[i] + (xi[i] - self.zmp[i]) * grow for i in range(2)]
-        bx, by = self._offset(swing, nominal)
         zx, zy = xi_T[0] - bx, xi_T[1] - by  # the wanted ZMP point of the next stance
-        zero = self._point(swing, [0.0, 0.0, nominal[2]])
         want = [zx - zero[0], zy - zero[1]]
         # clip in the stance sole's frame
         rx, ry = rot(-st[2], want[0] - st[0], want[1] - st[1])

@@ -13,7 +13,8 @@ import numpy as np
 
 from naogait.engine.motion import Command
 from naogait.engine.params import EngineParams
-from naogait.engine.run import EngineWalk, engine_walk
+from naogait.engine.run import EngineWalk
+from naogait.engine.shard import WorldPool
 from naogait.robustness.perturbations import Perturbations, draw
 from naogait.robustness.report import RobustnessReport, check_trials, wilson
 from naogait.robustness.trials import TrialOutcome, terrain, trial_model, trial_pushes
@@ -50,10 +51,16 @@ def engine_trials(
     cfg: SimConfig | None = None,
     threads: int = 2,
     progress: Callable[[int, int], None] | None = None,
+    pool: WorldPool | None = None,
 ) -> EngineTrials:
     """The engine's walk in ``trials`` perturbed worlds (the robustness families and draws;
-    the latency is the engine's own), :data:`CHUNK` worlds at a time."""
+    the latency is the engine's own), :data:`CHUNK` worlds at a time, over ``threads`` worker
+    processes (:class:`~naogait.engine.shard.WorldPool`; or over ``pool``'s)."""
     check_trials(trials, seed)
+    if pool is None:
+        with WorldPool(threads) as own:
+            return engine_trials(commands, duration, trials, seed, p, params, cfg, threads,
+                                 progress, own)  # fmt: skip
     p, cfg = p or Perturbations(), cfg or SimConfig()
     reach = max(abs(v) for _, *vel, _w in commands for v in vel[:2]) * duration + 0.5
     field = None
@@ -72,16 +79,8 @@ def engine_trials(
         ]
         extra = np.stack([trial_pushes(base, d, cfg, p, n_total) for d in draws])
         offsets = np.stack([d.calibration for d in draws])
-        walks += engine_walk(
-            commands,
-            duration,
-            params,
-            cfg,
-            models=models,
-            extra=extra,
-            offsets=offsets,
-            threads=threads,
-            sim=base,
+        walks += pool.walk(
+            commands, duration, params, cfg, models=models, extra=extra, offsets=offsets, sim=base
         )
         if progress:
             progress(len(walks), trials)
@@ -109,17 +108,22 @@ def engine_robustness(
 
     p = p or Perturbations()
     log = progress or (lambda _msg: None)
-    r = engine_trials(
-        commands, duration, trials, seed, p, params, cfg, threads,
-        lambda n, total: log(f"trials: {n}/{total}"),
-    )  # fmt: skip
+    with WorldPool(threads) as pool:  # one pool for the trials and the pushes
+        r = engine_trials(
+            commands, duration, trials, seed, p, params, cfg, threads,
+            lambda n, total: log(f"trials: {n}/{total}"), pool,
+        )  # fmt: skip
+        b = None
+        if pushes:
+            b = engine_pushes(
+                commands, params, cfg, PHASES, threads=threads, progress=progress, pool=pool
+            )
     outcomes = tuple(
         TrialOutcome(k, not w.fell, w.t_fall, w.cause, w.final_pose, None)
         for k, w in enumerate(r.walks)
     )
     limits = None
-    if pushes:
-        b = engine_pushes(commands, params, cfg, PHASES, threads=threads, progress=progress)
+    if b is not None:
         limits = PushLimits(
             {ph: {d: b.limits[d][ph] for d in b.limits} for ph in PHASES},
             dict(b.push_times),

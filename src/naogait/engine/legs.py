@@ -85,6 +85,17 @@ def rz(a):
     return [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]
 
 
+def rotate_zyx(yaw, pitch, roll, v):
+    # type: (float, float, float, list[float]) -> list[float]
+    """Rz(yaw) Ry(pitch) Rx(roll) v, one axis at a time (without forming the matrices)."""
+    c, s = math.cos(roll), math.sin(roll)
+    x, y, z = v[0], c * v[1] - s * v[2], s * v[1] + c * v[2]
+    c, s = math.cos(pitch), math.sin(pitch)
+    x, z = c * x + s * z, -s * x + c * z
+    c, s = math.cos(yaw), math.sin(yaw)
+    return [c * x - s * y, s * x + c * y, z]
+
+
 def _wrap(a):
     # type: (float) -> float
     return (a + math.pi) % (2 * math.pi) - math.pi

@@ -20,11 +20,10 @@ from dataclasses import asdict
 import numpy as np
 
 from naogait.engine.core import CYCLE, WalkEngine
+from naogait.engine.legs_kernel import LegsKernel
 from naogait.engine.params import GYRO_GAINS, EngineParams
 from naogait.engine.robot import Commands, EngineRobot
-from naogait.errors import NaogaitError
 from naogait.gait.plan_check import DEFAULT_LIMITS, StepLimits
-from naogait.kinematics.coupled_ik import GROUNDED_HEIGHT, WEIGHTS_5_5, legs_to_q, solve_coupled
 from naogait.model import constants as c
 from naogait.model.posture import posture
 from naogait.model.sole import DEFAULT_SOLE, sole
@@ -47,20 +46,6 @@ def com_offset(q: np.ndarray) -> np.ndarray:
     b = sim.torso_body
     R = data.xmat[b].reshape(3, 3)
     return np.asarray(R.T @ (data.subtree_com[b] - data.xpos[b]))
-
-
-def _rz(yaw: np.ndarray) -> np.ndarray:
-    cy, sy = np.cos(yaw), np.sin(yaw)
-    R = np.zeros((len(yaw), 3, 3))
-    R[:, 0, 0], R[:, 0, 1], R[:, 1, 0], R[:, 1, 1], R[:, 2, 2] = cy, -sy, sy, cy, 1.0
-    return R
-
-
-def _pose(x: np.ndarray, y: np.ndarray, z: np.ndarray, yaw: np.ndarray) -> np.ndarray:
-    T = np.tile(np.eye(4), (len(x), 1, 1))
-    T[:, :3, :3] = _rz(yaw)
-    T[:, 0, 3], T[:, 1, 3], T[:, 2, 3] = x, y, z
-    return T
 
 
 class EngineMotion(Motion):
@@ -103,6 +88,7 @@ class EngineMotion(Motion):
         self.offset = com_offset(self.base)
         self.centroid = tuple(float(v) for v in sole(sole_name).centroid("left"))
         self.body = body_spec(self.base, self.base)
+        self.kernel = LegsKernel(self.body)
         self.warnings: list[str] = []
         self.reset(1, 0.002, 5)
         first = [e._out("double") for e in self.engines]
@@ -171,34 +157,17 @@ class EngineMotion(Motion):
         return Targets(q[:, None, :], ((q - before) / self.cycle)[:, None, :])
 
     def _ik(self, outs: list[dict[str, object]]) -> np.ndarray:
-        """Joint targets (W, 24) of the engines' poses: the coupled IK, clipped to the ranges."""
-        arr = {k: np.array([o[k] for o in outs], dtype=float) for k in ("torso", "left", "right")}
-        tor, lf, rf = arr["torso"], arr["left"], arr["right"]
-        T_t = _pose(tor[:, 0], tor[:, 1], tor[:, 2], tor[:, 3])
-        up = np.array([0.0, 0.0, c.FOOT_HEIGHT])
-        T_l = _pose(lf[:, 0], lf[:, 1], lf[:, 2] + up[2], lf[:, 3])
-        T_r = _pose(rf[:, 0], rf[:, 1], rf[:, 2] + up[2], rf[:, 3])
-        support_left = np.array([o["support"] != "right" for o in outs])
-        free_z = np.where(support_left, rf[:, 2], lf[:, 2])
-        grounded = np.exp(-np.maximum(free_z, 0.0) / GROUNDED_HEIGHT)
-
-        def solve(k: np.ndarray) -> np.ndarray:
-            ik = solve_coupled(
-                T_t[k], T_l[k], T_r[k], support_left[k], WEIGHTS_5_5, grounded=grounded[k],
-                neighbours=False,
-            )  # fmt: skip
-            return legs_to_q(ik.q_left, ik.q_right, self.base)
-
-        try:
-            q = solve(np.arange(len(outs)))
-        except NaogaitError:  # a world's pose is unreachable: it keeps its last targets
-            q = np.empty((len(outs), c.N_JOINTS))
-            for i, r in enumerate(self.robots):
-                try:
-                    q[i] = solve(np.array([i]))[0]
-                except NaogaitError:
-                    q[i] = self.base if r.last is None else r.last
-                    r.unreachable += outs[i]["mode"] != "fallen"
+        """Joint targets (W, 24) of the engines' poses: the robot's coupled IK compiled for all
+        worlds (:class:`naogait.engine.legs_kernel.LegsKernel`), clipped to the ranges; a
+        world whose pose a leg cannot reach keeps its last targets (and counts the tick)."""
+        poses = np.array([[o["torso"], o["left"], o["right"]] for o in outs], dtype=float)
+        legs, ok = self.kernel(poses, np.array([o["support"] != "right" for o in outs]))
+        q = np.tile(self.base, (len(outs), 1))
+        q[:, _LEGS] = legs
+        for i in np.flatnonzero(~ok):  # out of reach: the last targets
+            r = self.robots[i]
+            q[i] = self.base if r.last is None else r.last
+            r.unreachable += outs[i]["mode"] != "fallen"
         return np.clip(q, c.LOWER, c.UPPER)
 
 

@@ -23,7 +23,8 @@ import numpy as np
 from naogait.engine.core import GRAVITY
 from naogait.engine.motion import Command, EngineMotion
 from naogait.engine.params import EngineParams
-from naogait.engine.run import engine_model, engine_walk
+from naogait.engine.run import engine_model
+from naogait.engine.shard import WorldPool
 from naogait.errors import ParameterError
 from naogait.gait.plan_check import DEFAULT_LIMITS
 from naogait.model.inertial import total_mass
@@ -116,10 +117,16 @@ def engine_pushes(
     threads: int = 2,
     progress: Callable[[str], None] | None = None,
     name: str = "engine",
+    pool: WorldPool | None = None,
 ) -> PushBenchmark:
     """The push benchmark of the engine following ``commands`` (module docstring): pushes of
-    ``duration`` [s] on the torso, centred on each phase's instant, in the walk's heading frame."""
+    ``duration`` [s] on the torso, centred on each phase's instant, in the walk's heading frame;
+    each bisection round's cases over ``threads`` worker processes (or ``pool``'s)."""
     cfg, duration, dirs = check_benchmark(cfg, duration, phases, directions)
+    if pool is None:
+        with WorldPool(threads) as own:
+            return engine_pushes(commands, params, cfg, phases, directions, duration, threads,
+                                 progress, name, own)  # fmt: skip
     sim = engine_model(cfg)
     nominal = _nominal(commands, params, cfg, sim)
     ex = nominal.engines[0].exchanges
@@ -142,9 +149,7 @@ def engine_pushes(
             a = heading + dirs[d]
             kk = n_settle + round((at[ph] - duration / 2) / cfg.timestep)
             add_push(extra[b], sim, kk, (J * math.cos(a), J * math.sin(a)), duration, cfg.timestep)
-        walks = engine_walk(
-            commands, span, params, cfg, worlds=len(batch), extra=extra, threads=threads, sim=sim
-        )
+        walks = pool.walk(commands, span, params, cfg, worlds=len(batch), extra=extra, sim=sim)
         return [not w.fell for w in walks]
 
     cases = [(ph, d) for ph in phases for d in dirs]

@@ -17,10 +17,12 @@ from naogait.sim.config import SimConfig
 
 def height_above_floor(torso_pos: np.ndarray, start: np.ndarray, Rf: np.ndarray) -> np.ndarray:
     """Torso height above the floor [m] (...,) of torso positions (..., 3), for a torso that
-    started at ``start`` (3,) with its feet on the floor through the world origin whose frame
-    is ``Rf`` (3, 3): the start height plus the rise along the floor normal."""
+    started at ``start`` (3,) (or one start per position, (..., 3)) with its feet on the floor
+    through the world origin whose frame is ``Rf`` (3, 3): the start height plus the rise
+    along the floor normal."""
     n = Rf[:, 2]
-    return np.asarray(torso_pos) @ n - float(np.asarray(start) @ n) + float(start[2])
+    start = np.asarray(start, dtype=float)
+    return np.asarray(torso_pos) @ n - start @ n + start[..., 2]
 
 
 def torso_up(torso_quat: np.ndarray) -> np.ndarray:
@@ -44,13 +46,12 @@ def fallen(
     Args:
         torso_pos: torso origins [m] (..., 3) (world).
         torso_quat: torso orientations (w, x, y, z) (..., 4).
-        start: the torso origin at release [m] (3,).
+        start: the torso origin at release [m] (3,), or one per position (..., 3).
         cfg: the fall thresholds.
         Rf: the floor frame in the world (3, 3) (identity on a flat floor).
     """
     start = np.asarray(start, dtype=float)
-    z0 = float(start[2])
-    low = height_above_floor(torso_pos, start, Rf) < cfg.fall_height * z0
+    low = height_above_floor(torso_pos, start, Rf) < cfg.fall_height * start[..., 2]
     return (torso_up(torso_quat) < np.cos(cfg.fall_tilt)) | low
 
 

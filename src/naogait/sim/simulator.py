@@ -200,9 +200,7 @@ class Simulator:
     def _fallen(self, sensors: np.ndarray, s0: np.ndarray, Rf: np.ndarray) -> np.ndarray:
         pos = self.sim.sensor(sensors, "torso_pos")
         quat = self.sim.sensor(sensors, "torso_quat")
-        return np.array(
-            [bool(fallen(pos[i], quat[i], s0[i, 1:4], self.cfg, Rf)) for i in range(len(pos))]
-        )
+        return np.asarray(fallen(pos, quat, s0[:, 1:4], self.cfg, Rf), dtype=bool)
 
     def _batch(self, s0: np.ndarray) -> mujoco.batch.Batch:
         m = self.sim.mj
