@@ -140,7 +140,7 @@ def test_what_the_engine_export_refuses(tmp_path: Path, capsys: pytest.CaptureFi
     assert not out.exists()  # nothing written by any refusal
     strict = tmp_path / "sim.toml"
     strict.write_text("fall_tilt_deg = 1\n")  # a stricter fall test: a 1-deg tilt "falls"
-    _refused(capsys, [*base, "--sim-config", str(strict)], "falls in simulation at t = 1.2")
+    _refused(capsys, [*base, "--sim-config", str(strict)], "falls in simulation at t = 1.")
     assert not out.exists()
 
 
@@ -175,14 +175,14 @@ def test_an_overrunning_loop_and_a_changed_file_stop_the_script(
 
 
 def test_a_servo_held_at_its_torque_limit_is_found() -> None:
-    """The engine with 0.28-s steps at 0.2 m/s holds a hip at its limit for longer than
-    SATURATION_MAX (measured 0.21 s); at 0.1 m/s not (0.12 s)."""
+    """The engine with 0.24-s steps at 0.3 m/s holds its hips and an ankle at their limits
+    for longer than SATURATION_MAX (measured 0.16-0.33 s); at 0.1 m/s not."""
     from naogait.engine.export_checks import saturation
     from naogait.engine.motion import straight
     from naogait.export.limits import SATURATION_MAX
 
-    cfg, short = SimConfig(), EngineParams(step_time=0.28)
+    cfg, short = SimConfig(), EngineParams(step_time=0.24)
     slow = saturation(run_engine(straight(0.1), 8.0, short, cfg, robot_ik=True), cfg)
-    fast = saturation(run_engine(straight(0.2), 8.0, short, cfg, robot_ik=True), cfg)
+    fast = saturation(run_engine(straight(0.3), 8.0, short, cfg, robot_ik=True), cfg)
     assert slow == [] and fast, (slow, fast)
     assert all("torque limit" in str(p) and f"at most {SATURATION_MAX:g} s" in str(p) for p in fast)

@@ -29,6 +29,9 @@ GOAL_GAIN = 0.5
 #: ... at most this share of each of the engine's speeds.
 GOAL_SPEED = 0.5
 GOAL_TOLERANCE = (0.02, 0.05)
+#: ... and farther than this [m] from it (and ahead), the engine turns toward the pose as it
+#: walks, and into the pose's yaw only nearer (it steps sideways slowly: docs/engine.md).
+GOAL_FACE = 0.1
 #: A clipped foothold that misses the wanted one by more than this [m] shortens the step.
 CATCH_MISS = 0.01
 #: How fast the engine learns the slow difference between measured and planned CoM, per tick
@@ -41,8 +44,11 @@ BIAS_RATE = 0.01
 STAND_BIAS_RATE = 1.0
 #: The swing foot's horizontal motion ends at this fraction of the step (its descent at 1).
 HORIZONTAL = 0.8
-#: The swing foot is down at this fraction of the step, and pressed this far [m] at its end.
-DOWN = 0.9
+#: The swing foot is down at this fraction of the step (its last tick), and pressed this far
+#: [m] at its end. Landing at 0.9 of the step gave the robot a double support the pattern's
+#: instant exchange does not have (docs/engine.md, "The landing": survival at 0.2 m/s 66 % ->
+#: 88 % over 200 perturbed trials with 0.98).
+DOWN = 0.98
 PRESS = 0.004
 #: From this fraction of a step on, a swing foot the FSRs feel on the floor has landed.
 EARLY = 1.0
@@ -146,9 +152,12 @@ class WalkEngine:
         heading = math.atan2(math.sin(a[2]) + math.sin(b[2]), math.cos(a[2]) + math.cos(b[2]))
         ex, ey = rot(-heading, goal[0] - (a[0] + b[0]) / 2.0, goal[1] - (a[1] + b[1]) / 2.0)
         eyaw = wrap(goal[2] - heading)
-        if math.hypot(ex, ey) < GOAL_TOLERANCE[0] and abs(eyaw) < GOAL_TOLERANCE[1]:
+        dist = math.hypot(ex, ey)
+        if dist < GOAL_TOLERANCE[0] and abs(eyaw) < GOAL_TOLERANCE[1]:
             self.goal = None
             ex = ey = eyaw = 0.0
+        elif dist > GOAL_FACE and ex > 0.0:  # far and ahead: turn toward it as it walks
+            eyaw = math.atan2(ey, ex)
         want = [GOAL_GAIN * ex, GOAL_GAIN * ey, GOAL_GAIN * eyaw]
         self.cmd, _ = clip_command(want, self.p_goal, self.lim)
 
@@ -339,7 +348,7 @@ class WalkEngine:
         goal = list(target)
         goal[2] = self.swing_pos[2] + wrap(goal[2] - self.swing_pos[2])
         self.swing_pos, self.swing_vel = hermite(self.swing_pos, self.swing_vel, goal, left_t, dt)
-        # the cycloidal lift, on the floor at 90 % of the step, then pressed PRESS [m] into it
+        # the cycloidal lift, on the floor at DOWN of the step, then pressed PRESS [m] into it
         # (sagging servos hold a foot above its target) until the FSRs feel it
         tau = min(self.t_step / (DOWN * self.T), 1.0)
         self.swing_z = self.p["lift"] * (1.0 - math.cos(2.0 * math.pi * tau)) / 2.0
