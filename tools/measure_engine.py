@@ -2,6 +2,7 @@
 push limits, and the command sequence of issue 29.
 
 Usage: .venv/bin/python tools/measure_engine.py [speeds] [trials] [pushes] [sequence]
+       [sequence_pushes]
 (all by default; on this project's 2-core machine 2 min 23 s in all: the trials and pushes
 over two worker processes). Prints ``key = value`` lines (tools/docs_figures.py's engine group
 reads the same functions).
@@ -73,15 +74,90 @@ def pushes() -> dict[str, float]:
 
 
 def sequence() -> dict[str, float]:
-    (w,) = engine_walk(SEQUENCE, 20.0)
-    return {
+    """The command sequence: fell, steps, per command the velocity of its last second in the
+    body frame (vx, vy [m/s], turn [deg/s]), the servos held at their torque limit longer
+    than the export allows."""
+    from naogait.engine.export_checks import saturation
+    from naogait.engine.run import run_engine
+    from naogait.sim.config import SimConfig
+    from naogait.spatial import quat_to_matrix, yaw
+
+    cfg = SimConfig()
+    r = run_engine(SEQUENCE, 20.0, cfg=cfg, record=True)
+    (w,) = [r.walk(0, cfg)]
+    s = r.run.sensors[0, r.run.n_settle :]
+    pos, h = r.sim.sensor(s, "torso_pos"), yaw(quat_to_matrix(r.sim.sensor(s, "torso_quat")))
+    out = {
         "engine.sequence.fell": float(w.fell),
         "engine.sequence.t_fall_s": float(w.t_fall),
         "engine.sequence.steps": float(len(w.footsteps)),
+        "engine.sequence.saturated_servos": float(len(saturation(r, cfg))),
+    }
+    ends = [t for t, *_ in SEQUENCE[1:]] + [20.0]
+    for k, (_t, vx, vy, turn) in enumerate(SEQUENCE):
+        a, b = (round(t / cfg.timestep) for t in (ends[k] - 1.0, ends[k]))
+        b = min(b, len(pos) - 1)
+        d, mid = pos[b, :2] - pos[a, :2], float(h[b])
+        dt = (b - a) * cfg.timestep
+        out[f"engine.sequence.{k}.vx"] = (math.cos(mid) * d[0] + math.sin(mid) * d[1]) / dt
+        out[f"engine.sequence.{k}.vy"] = (-math.sin(mid) * d[0] + math.cos(mid) * d[1]) / dt
+        out[f"engine.sequence.{k}.turn_deg"] = math.degrees(
+            math.remainder(float(h[b] - h[a]), 2 * math.pi) / dt
+        )
+        out[f"engine.sequence.{k}.commanded_vx"] = vx
+        out[f"engine.sequence.{k}.commanded_vy"] = vy
+        out[f"engine.sequence.{k}.commanded_turn_deg"] = math.degrees(turn)
+    return out
+
+
+def sequence_pushes(
+    trials: int = 100, impulse: float = 1.5, every: float = 3.0
+) -> dict[str, float]:
+    """The command sequence in ``trials`` worlds, each pushed by ``impulse`` [N s] over 0.1 s
+    every ``every`` [s] from 3 s on, in a direction drawn per push (seed: the trial): the
+    share that does not fall (issue 29: >= 0.9 of 100 with 1.5 N s every 3 s)."""
+    import numpy as np
+
+    from naogait.engine.run import engine_model
+    from naogait.engine.shard import WorldPool
+    from naogait.robustness.report import wilson
+    from naogait.sim.config import SimConfig
+    from naogait.sim.controls import add_push
+
+    cfg = SimConfig()
+    sim = engine_model(cfg)
+    n0 = round(cfg.settle / cfg.timestep)
+    n = n0 + round(20.0 / cfg.timestep) + 1
+    extra = np.zeros((trials, n, sim.mj.nu))
+    for k in range(trials):
+        rng = np.random.default_rng(k)
+        for t in np.arange(every, 20.0 - 1.0, every):
+            a = rng.uniform(0.0, 2 * math.pi)
+            j = n0 + round(t / cfg.timestep)
+            add_push(
+                extra[k], sim, j, (impulse * math.cos(a), impulse * math.sin(a)), 0.1, cfg.timestep
+            )
+    with WorldPool(2) as pool:
+        walks = []
+        for a in range(0, trials, 16):
+            walks += pool.walk(SEQUENCE, 20.0, cfg=cfg, worlds=min(16, trials - a),
+                               extra=extra[a : a + 16], sim=sim)  # fmt: skip
+    ok = sum(not w.fell for w in walks)
+    lo, hi = wilson(ok, trials)
+    return {
+        "engine.sequence_pushes.survival_pct": 100 * ok / trials,
+        "engine.sequence_pushes.ci_lo_pct": 100 * lo,
+        "engine.sequence_pushes.ci_hi_pct": 100 * hi,
     }
 
 
-GROUPS = {"speeds": speeds, "trials": trials, "pushes": pushes, "sequence": sequence}
+GROUPS = {
+    "speeds": speeds,
+    "trials": trials,
+    "pushes": pushes,
+    "sequence": sequence,
+    "sequence_pushes": sequence_pushes,
+}
 
 if __name__ == "__main__":
     for name in sys.argv[1:] or list(GROUPS):

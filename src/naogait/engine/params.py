@@ -56,7 +56,7 @@ class EngineParams:
     max_vx_back: float = 0.1
     max_vy: float = 0.15
     max_turn: float = 1.0
-    feedback: float = 0.2
+    feedback: float = 0.1
     latency: float = 0.02
     contact_load: float = 3.0
     max_late: float = 0.08
