@@ -15,11 +15,9 @@ run of many batches (``robustness --engine``, ``pushes --engine``) pays once.
 
 from __future__ import annotations
 
-import signal
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from itertools import pairwise
-from multiprocessing import get_context
 from types import TracebackType
 from typing import Any
 
@@ -32,11 +30,7 @@ from naogait.engine.run import EngineWalk, engine_walk
 from naogait.errors import ParameterError
 from naogait.sim.config import SimConfig
 from naogait.sim.model import SimModel
-
-
-def _quiet() -> None:
-    """Ctrl-C is the parent's to handle."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+from naogait.workers import spawn_pool, stop_pool
 
 
 def _ready() -> bool:
@@ -64,9 +58,7 @@ class WorldPool:
     def start(self) -> WorldPool:
         """Spawn the workers now (they load the engine while the caller works)."""
         if self._pool is None and self.processes > 1:
-            self._pool = ProcessPoolExecutor(
-                self.processes, mp_context=get_context("spawn"), initializer=_quiet
-            )
+            self._pool = spawn_pool(self.processes)
             self._warm = [self._pool.submit(_ready) for _ in range(self.processes)]
         return self
 
@@ -118,15 +110,9 @@ class WorldPool:
 
     def close(self, abort: bool = False) -> None:
         """Stop the workers (at once with ``abort``: an interrupted run)."""
-        if self._pool is None:
-            return
-        pool, self._pool = self._pool, None
-        if abort:
-            for proc in list(getattr(pool, "_processes", {}).values()):
-                proc.terminate()
-            pool.shutdown(wait=False, cancel_futures=True)
-        else:
-            pool.shutdown(cancel_futures=True)
+        if self._pool is not None:
+            pool, self._pool = self._pool, None
+            stop_pool(pool, abort)
 
 
 __all__ = ["WorldPool"]

@@ -13,17 +13,16 @@ Multi-node use: docs/optimization.md, "On a cluster".
 from __future__ import annotations
 
 import math
-import signal
 import socket
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
-from multiprocessing import get_context
 from typing import Any, Protocol
 
 from naogait.errors import DependencyError, ParameterError
 from naogait.gait.params import GaitParams
 from naogait.optimize.measure import Metrics, TrialSet, measure
 from naogait.sim.config import SimConfig
+from naogait.workers import spawn_pool, stop_pool
 
 BACKENDS = ("local", "ray")
 
@@ -65,9 +64,7 @@ class LocalExecutor:
         if self.threads == 1 or len(items) < 2:
             return measure(items, cfg, 1, trials)
         if self._pool is None:
-            self._pool = ProcessPoolExecutor(
-                self.threads, mp_context=get_context("spawn"), initializer=_quiet_worker
-            )
+            self._pool = spawn_pool(self.threads)
         chunks = _chunks(items, self.threads)
         futures = [self._pool.submit(_measure_chunk, ch, cfg, trials) for ch in chunks]
         return [m for f in futures for m in f.result()]
@@ -75,20 +72,9 @@ class LocalExecutor:
     def close(self, abort: bool = False) -> None:
         """Stop the worker processes: after their running batch, or at once (``abort``: an
         interrupted run, whose unfinished walks are lost anyway)."""
-        if self._pool is None:
-            return
-        pool, self._pool = self._pool, None
-        if abort:
-            for proc in list(getattr(pool, "_processes", {}).values()):
-                proc.terminate()
-            pool.shutdown(wait=False, cancel_futures=True)
-        else:
-            pool.shutdown(cancel_futures=True)
-
-
-def _quiet_worker() -> None:
-    """Ctrl-C is the parent's to handle (it keeps the results and exits 130)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+        if self._pool is not None:
+            pool, self._pool = self._pool, None
+            stop_pool(pool, abort)
 
 
 def _chunks(items: list[GaitParams], workers: int) -> list[list[GaitParams]]:
