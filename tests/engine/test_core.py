@@ -52,7 +52,10 @@ def test_forward_walking_is_periodic_at_the_commanded_speed() -> None:
         e.tick(None)
     steps = e.steps[4:]
     dx = [b[1] - a[1] for a, b in pairwise(steps)]
-    assert max(abs(x - 0.1 * e.p["step_time"]) for x in dx) < 1e-9
+    # 1e-3 m: the core's step ends on the tick after step_time (the ticks' sum rounds below
+    # it), while the DCM tracking holds the capture point at the step's planned end and moves
+    # the ZMP for that tick (measured 0.57 mm)
+    assert max(abs(x - 0.1 * e.p["step_time"]) for x in dx) < 1e-3
     sides = [s[0] for s in steps]
     assert all(a != b for a, b in pairwise(sides))  # left, right, ...
 
@@ -60,7 +63,8 @@ def test_forward_walking_is_periodic_at_the_commanded_speed() -> None:
 @pytest.mark.parametrize(("vy", "turn_deg"), [(0.08, 0.0), (-0.07, 0.0), (0.0, 30.0), (0.0, -45.0)])
 def test_sideways_and_turning_strides_follow_the_command(vy: float, turn_deg: float) -> None:
     """Sideways, one step opens the stance and the next closes it to the narrowest allowed;
-    turning, the sole on the turn's side turns and the other one follows (1e-6 m, 1e-9 rad)."""
+    turning, the sole on the turn's side turns and the other one follows (1e-6 m, 1e-9 rad;
+    the narrowest stance to 6 mm)."""
     e = _engine()
     warn = e.command(0.0, vy, math.radians(turn_deg))
     assert warn == []
@@ -73,7 +77,9 @@ def test_sideways_and_turning_strides_follow_the_command(vy: float, turn_deg: fl
     if turn_deg == 0.0:
         assert abs((b[2] - a[2]) / (2 * T) - vy) < 1e-6
         seps = sorted(abs(s[2] - r[2]) for s, r in pairwise(e.steps[-4:]))
-        assert seps[0] == pytest.approx(steps.MIN_SEPARATION + steps.SEPARATION_MARGIN, abs=1e-6)
+        # 6 mm: the closing step lands up to 5.2 mm wider (the DCM tracking's ZMP on the
+        # tick a step ends late, test_forward_walking_is_periodic_at_the_commanded_speed)
+        assert seps[0] == pytest.approx(steps.MIN_SEPARATION + steps.SEPARATION_MARGIN, abs=6e-3)
 
 
 @settings(max_examples=25, deadline=None)
@@ -199,3 +205,30 @@ def test_it_stops_only_when_both_feet_can_stop_it() -> None:
         assert abs(e.v[0]) < core.STOP_SPEED and e._closed()
         taken.append(len(e.steps) - walked)
     assert taken[1] > taken[0] >= 1
+
+
+def test_dcm_tracking_leaves_the_zmp_on_the_centroid_on_the_nominal_path() -> None:
+    """On the step's nominal capture-point path the stance ZMP is the sole's centroid (1e-12 m);
+    off it, the ZMP moves the error's way by DCM_GAIN times it, within ZMP_REACH of the
+    centroid in the sole's frame."""
+    e = _engine()
+    e.command(0.1, 0.0, 0.0)
+    while e.mode != "walk" or e.t_step < 0.1:
+        e.tick(None)
+    pose = e.feet[e.stance]
+    z0 = e._point(e.stance, pose)
+    b = e._offset(e.stance, pose)
+    g = math.exp(e.omega * min(e.t_step, e.T))
+    nominal = [z0[i] + b[i] * g for i in range(2)]
+    e.c = [nominal[i] - e.v[i] / e.omega for i in range(2)]  # the state on its path
+    e._track()
+    assert max(abs(e.zmp[i] - z0[i]) for i in range(2)) < 1e-12
+    for err, expect in ((0.01, (core.DCM_GAIN[0] * 0.01, 0.0)), (0.5, (core.ZMP_REACH[0], 0.0))):
+        e.c = [nominal[0] - e.v[0] / e.omega + err, nominal[1] - e.v[1] / e.omega]
+        e._track()
+        ex, ey = steps.rot(-pose[2], e.zmp[0] - z0[0], e.zmp[1] - z0[1])
+        assert abs(ex - expect[0]) < 1e-9 and abs(ey - expect[1]) < 1e-9
+    e.c = [nominal[0] - e.v[0] / e.omega, nominal[1] - e.v[1] / e.omega - 0.5]
+    e._track()
+    _, ey = steps.rot(-pose[2], e.zmp[0] - z0[0], e.zmp[1] - z0[1])
+    assert abs(ey + core.ZMP_REACH[1]) < 1e-9

@@ -34,6 +34,12 @@ GOAL_TOLERANCE = (0.02, 0.05)
 GOAL_FACE = 0.1
 #: A clipped foothold that misses the wanted one by more than this [m] shortens the step.
 CATCH_MISS = 0.01
+#: DCM tracking within the step: the ZMP leaves the stance sole's centroid by this gain
+#: (forward, sideways in the sole's frame) times the capture point's error from the step's
+#: nominal one (the error then decays at omega (gain - 1)), at most ``ZMP_REACH`` [m] (well
+#: inside the sole: +-7.5 cm, +-4.4 cm about its centroid). docs/engine.md, "DCM tracking".
+DCM_GAIN = (1.2, 1.5)
+ZMP_REACH = (0.03, 0.015)
 #: How fast the engine learns the slow difference between measured and planned CoM, per tick
 #: (a 1-s time constant).
 BIAS_RATE = 0.01
@@ -126,6 +132,8 @@ class WalkEngine:
         self.caught = False
         self._step_key = None  # type: tuple[object, ...] | None
         self._step = None  # type: tuple[list[float], tuple[float, float], tuple[float, float]] | None
+        self._nominal_key = None  # type: tuple[object, ...] | None
+        self._nominal_dcm = None  # type: tuple[tuple[float, float], tuple[float, float]] | None
 
     def command(self, vx, vy, turn):
         # type: (float, float, float) -> list[str]
@@ -332,12 +340,38 @@ class WalkEngine:
             self.T = max(p["min_step_time"], self.T - 2.0 * dt)
         self.t_step += dt
         self._swing(target, dt)
+        self._track()
         self._pattern(dt)
         load = 0.0 if meas is None else meas[4 if swing == "left" else 5]
         landed = self.t_step >= EARLY * self.T and load >= p["contact_load"]
         if landed or self.t_step >= self.T + p["max_late"]:
             self._exchange(swing, moving)
         return self._out(self.stance)
+
+    def _track(self):
+        # type: () -> None
+        """The stance ZMP for this tick (:data:`DCM_GAIN`): the capture point's nominal path
+        on this step is z0 + b e^(w t) (z0 the sole's centroid, b the offset of walking that
+        repeats the command's steps, :meth:`_offset`); the ZMP moves from z0 by the gain
+        times the error from it, clipped to :data:`ZMP_REACH`, so that the error decays
+        instead of being left to the next foothold."""
+        st, c, f = self.feet[self.stance], self.cmd, self.speed_fix
+        key = (self.stance, st[0], st[1], st[2], c[0], c[1], c[2], f[0], f[1], self.goal is None)
+        nominal = self._nominal_dcm
+        if nominal is None or key != self._nominal_key:  # once per step and command
+            nominal = (self._point(self.stance, st), self._offset(self.stance, st))
+            self._nominal_key, self._nominal_dcm = key, nominal
+        z0, b = nominal
+        # the nominal at the end of the tick this ZMP acts over, held at the step's planned
+        # end while a late landing waits (measured better than at the state's own time:
+        # docs/engine.md, "DCM tracking")
+        g = math.exp(self.omega * min(self.t_step, self.T))
+        xi = [self.c[i] + self.v[i] / self.omega for i in range(2)]
+        ex, ey = rot(-st[2], xi[0] - z0[0] - b[0] * g, xi[1] - z0[1] - b[1] * g)
+        dx = clip(DCM_GAIN[0] * ex, -ZMP_REACH[0], ZMP_REACH[0])
+        dy = clip(DCM_GAIN[1] * ey, -ZMP_REACH[1], ZMP_REACH[1])
+        gx, gy = rot(st[2], dx, dy)
+        self.zmp = [z0[0] + gx, z0[1] + gy]
 
     def _swing(self, target, dt):
         # type: (list[float], float) -> None
