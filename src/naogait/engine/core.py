@@ -8,8 +8,9 @@ its odometry frame (the floor, x forward and y left of where it started); the in
 kinematics and the servos are the caller's (:mod:`naogait.engine.motion`).
 
 How it walks — the pattern (a LIPM pulled toward the measured CoM), footsteps from the capture
-point every tick, catching, the swing foot re-targeted with C1 continuity, the support
-exchange from the FSRs, the modes — is in docs/engine.md; the step geometry is
+point every tick, the stance ZMP tracking the step's nominal capture point path (DCM
+tracking), catching, the swing foot re-targeted with C1 continuity, the support exchange from
+the FSRs, the modes — is in docs/engine.md; the step geometry is
 :mod:`naogait.engine.steps`.
 """
 
