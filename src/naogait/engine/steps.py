@@ -35,7 +35,8 @@ def clip(x, lo, hi):
 def clip_command(cmd, p, limits):
     # type: (list[float], dict[str, float], dict[str, float]) -> tuple[list[float], list[str]]
     """A command (vx, vy [m/s], turn [rad/s]) clipped to the engine's speeds ``p`` and to what
-    the step ``limits`` allow (a sideways stride opens the stance to the widest separation and
+    the step ``limits`` allow (a step forward or back at most the forward or backward limit in
+    ``step_time``; a sideways stride opens the stance to the widest separation and
     closes it to the narrowest; a turning stride turns by twice the turn limit), then scaled
     into the ellipsoid of the three maxima, and a warning per clipped value; a non-finite
     value is 0."""
@@ -43,10 +44,12 @@ def clip_command(cmd, p, limits):
     vy_max = (limits["separation"] - MIN_SEPARATION - SEPARATION_MARGIN) / (2 * T)
     vy_max = min(p["max_vy"], vy_max)
     turn_max = min(p["max_turn"], limits["turn"] / T)
+    vx_max = min(p["max_vx"], limits["forward"] / T)
+    vx_back = min(p["max_vx_back"], limits["backward"] / T)
     warn = []
     out = []
     for name, v, lo, hi in (
-        ("vx", cmd[0], -p["max_vx_back"], p["max_vx"]),
+        ("vx", cmd[0], -vx_back, vx_max),
         ("vy", cmd[1], -vy_max, vy_max),
         ("turn", cmd[2], -turn_max, turn_max),
     ):
@@ -59,7 +62,7 @@ def clip_command(cmd, p, limits):
             v = clip(v, lo, hi)
         out.append(v)
     # together (a diagonal, a curve): within the ellipsoid of the three maxima
-    maxima = (p["max_vx"] if out[0] >= 0 else p["max_vx_back"], vy_max, turn_max)
+    maxima = (vx_max if out[0] >= 0 else vx_back, vy_max, turn_max)
     norm = math.sqrt(sum((out[i] / maxima[i]) ** 2 for i in range(3) if maxima[i] > 0))
     if norm > 1.0 + 1e-9:
         out = [v / norm for v in out]
@@ -73,7 +76,8 @@ def nominal_step(swing, st, velocity, step_time, width, limits):
     ``swing`` sole at from the other sole at ``st``: sideways, the step toward the command
     opens the stance by the stride's width and the next closes it to the narrowest allowed;
     turning, the sole on the turn's side turns by the stride's yaw (up to the turn limit) and
-    the other comes parallel, taking what is left (B-Human's rule)."""
+    the other comes parallel, taking what is left (B-Human's rule); never farther ahead or
+    back than the step limits."""
     sgn = 1.0 if swing == "left" else -1.0
     vx, vy, w = velocity
     d = abs(vy) * step_time
@@ -82,7 +86,8 @@ def nominal_step(swing, st, velocity, step_time, width, limits):
     two = 2.0 * abs(w) * step_time
     turns = min(two, limits["turn"]) if sgn * w > 0 else max(0.0, two - limits["turn"])
     turns = min(turns, limits["turn"]) * (1.0 if w > 0 else -1.0)
-    dx, dy = rot(st[2] + turns / 2.0, vx * step_time, sgn * sep)
+    ahead = clip(vx * step_time, -limits["backward"], limits["forward"])
+    dx, dy = rot(st[2] + turns / 2.0, ahead, sgn * sep)
     return [st[0] + dx, st[1] + dy, st[2] + turns]
 
 
