@@ -3,9 +3,9 @@ push limits, and the command sequence of issue 29.
 
 Usage: .venv/bin/python tools/measure_engine.py [speeds] [trials] [pushes] [sequence]
        [sequence_pushes]
-(all by default; on this project's 2-core machine 2 min 23 s in all: the trials and pushes
-over two worker processes). Prints ``key = value`` lines (tools/docs_figures.py's engine group
-reads the same functions).
+(all by default; on this project's 2-core machine about 4 min in all: the trials and pushes
+over two worker processes). Prints ``key = value`` lines, the figures of docs/engine.md
+"Measured".
 """
 
 from __future__ import annotations
@@ -50,13 +50,30 @@ def speeds() -> dict[str, float]:
     return out
 
 
+#: The perturbed trials' commands (issue 29: forward 0.25 m/s, sideways 0.12 m/s, turning
+#: 45 deg/s, each >= 0.9 of 200 trials).
+TRIALS = {
+    k: SPEEDS[k]
+    for k in ("forward_0.10", "forward_0.20", "forward_0.25", "sideways_0.12", "turn_45")
+}
+
+
 def trials() -> dict[str, float]:
     out: dict[str, float] = {}
-    for name, v in (("forward_0.10", 0.10), ("forward_0.20", 0.20)):
-        r = engine_trials(straight(v), 10.0, 200, 0, threads=2)
+    for name, v in TRIALS.items():
+        r = engine_trials(straight(*v), 10.0, 200, 0, threads=2)
         out[f"engine.trials.{name}.survival_pct"] = 100 * r.survival_rate
         out[f"engine.trials.{name}.ci_lo_pct"] = 100 * r.ci95[0]
         out[f"engine.trials.{name}.ci_hi_pct"] = 100 * r.ci95[1]
+        # what the survivors walked: the mean of their last 2 s, the share that reached the
+        # command (naogait.engine.response) and the median steps it took them
+        ok = [w for w in r.walks if not w.fell]
+        steps = sorted(w.response[-1].steps for w in ok if w.response[-1].steps >= 0)
+        for i, key in enumerate(("vx", "vy", "turn_deg")):
+            mean = sum(w.velocity[i] for w in ok) / max(len(ok), 1)
+            out[f"engine.trials.{name}.walked_{key}"] = math.degrees(mean) if i == 2 else mean
+        out[f"engine.trials.{name}.reached_pct"] = 100 * len(steps) / max(len(ok), 1)
+        out[f"engine.trials.{name}.steps_median"] = float(steps[len(steps) // 2]) if steps else -1.0
     return out
 
 
@@ -75,8 +92,9 @@ def pushes() -> dict[str, float]:
 
 def sequence() -> dict[str, float]:
     """The command sequence: fell, steps, per command the velocity of its last second in the
-    body frame (vx, vy [m/s], turn [deg/s]), the servos held at their torque limit longer
-    than the export allows."""
+    body frame (vx, vy [m/s], turn [deg/s]) and the steps it took to be walked
+    (:mod:`naogait.engine.response`), the servos held at their torque limit longer than the
+    export allows."""
     from naogait.engine.export_checks import saturation
     from naogait.engine.run import run_engine
     from naogait.sim.config import SimConfig
@@ -104,6 +122,7 @@ def sequence() -> dict[str, float]:
         out[f"engine.sequence.{k}.turn_deg"] = math.degrees(
             math.remainder(float(h[b] - h[a]), 2 * math.pi) / dt
         )
+        out[f"engine.sequence.{k}.steps_to_reach"] = float(w.response[k].steps)
         out[f"engine.sequence.{k}.commanded_vx"] = vx
         out[f"engine.sequence.{k}.commanded_vy"] = vy
         out[f"engine.sequence.{k}.commanded_turn_deg"] = math.degrees(turn)

@@ -20,6 +20,11 @@ The public API (``import naogait as ng``); SI units everywhere (m, kg, s, rad, N
   :func:`compare` (the main job); the Nao V6 through LoLA: ``SimConfig(robot="nao-v6")``,
   :func:`export_lola` / :func:`export_lola_engine` (:data:`NAO_V6`, :data:`ROBOTS`);
 * closed loop: :class:`ControllerConfig` (``SimConfig(controller=...)``);
+* the online walk engine: :func:`engine_walk` (velocity commands or a pose, :class:`EngineParams`
+  -> :class:`EngineWalk`, with per command its :class:`CommandResponse`: the steps it took to
+  be walked, :func:`command_response`), :func:`engine_trials`, :func:`engine_pushes`,
+  :class:`WorldPool`, :class:`EngineMotion` (the simulator's Motion), :class:`EngineRobot`
+  and :func:`export_engine` (the robot; docs/engine.md);
 * LIPM preview control: :func:`lipm_walk` (:class:`LipmParams` -> :class:`LipmWalk`);
 * multi-objective search: :func:`pareto_search` over :data:`OBJECTIVES` (-> :class:`ParetoResult`),
   :func:`measure` (-> :class:`Metrics`, with a :class:`TrialSet`), :func:`executor`
@@ -136,6 +141,9 @@ _API = {
     "EngineParams": ("naogait.engine.params", "EngineParams"),
     "EngineMotion": ("naogait.engine.motion", "EngineMotion"),
     "engine_walk": ("naogait.engine.run", "engine_walk"),
+    "EngineWalk": ("naogait.engine.run", "EngineWalk"),
+    "CommandResponse": ("naogait.engine.response", "CommandResponse"),
+    "command_response": ("naogait.engine.response", "command_response"),
     "EngineRobot": ("naogait.engine.robot", "EngineRobot"),
     "export_engine": ("naogait.engine.export", "export_engine"),
     "export_lola": ("naogait.export.lola", "export_lola_gait"),

@@ -21,8 +21,13 @@ from naogait.sim.motion import Sensors
 
 def test_it_walks_forward_without_falling() -> None:
     (w,) = engine_walk(straight(0.2), 5.0)
-    assert not w.fell and w.final_pose[0] > 0.2 and w.velocity[0] > 0.06  # measured 0.26, 0.079
+    assert not w.fell and w.final_pose[0] > 0.2 and w.velocity[0] > 0.06  # measured 0.77, 0.21
     assert abs(w.final_pose[1]) < 0.1 and "walk" in w.modes
+    # per command, the steps it took to be walked: standing held without one, 0.2 m/s
+    # walked (within 0.04 m/s) after the start's weight shift and 2-3 strides (measured 4)
+    stand, go = w.response
+    assert stand.steps == 0 and 1 <= go.steps <= 6
+    assert abs(go.reached[0] - 0.2) <= 0.04 and not math.isnan(go.reached[1])
 
 
 def test_worlds_are_independent() -> None:
@@ -87,6 +92,11 @@ def test_the_verb(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["walk", "--engine", "--velocity", "0.1,0,0", "--duration", "2", "--json"]) == 0
     info = json.loads(capsys.readouterr().out)
     assert info["fell"] is False and info["steps"] >= 3  # 0.36-s steps after a 0.9-s start
+    # per command the steps it took: standing held without one (a 2-s walk may not reach 0.1)
+    assert info["commands"][0]["steps_to_reach"] == 0 and len(info["commands"]) == 2
+    assert main(["walk", "--engine", "--velocity", "0.1,0,0", "--duration", "4"]) == 0
+    text = capsys.readouterr().out
+    assert "held without a step" in text and ("walked after" in text or "not reached" in text)
     assert main(["walk", "--engine", "--suite"]) == 2
     assert main(["walk", "--engine", "--velocity", "0.1,0,0", "--duration", "1e9"]) == 2
     assert "duration" in capsys.readouterr().err

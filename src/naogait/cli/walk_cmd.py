@@ -6,6 +6,8 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import math
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from naogait.cli.common import (
     UsageError,
@@ -26,6 +28,9 @@ from naogait.cli.common import (
     write_replay,
 )
 from naogait.files import write_atomic
+
+if TYPE_CHECKING:
+    from naogait.engine.response import CommandResponse
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -251,4 +256,23 @@ def _run_engine(args: argparse.Namespace) -> int:
         f"{math.degrees(th):.1f} deg), last 2 s at ({vx:.3f}, {vy:.3f} m/s, "
         f"{math.degrees(om):.1f} deg/s); {fall}"
     )
+    for line in _response_lines(w.response):
+        print(line)
     return 0
+
+
+def _response_lines(response: Sequence[CommandResponse]) -> list[str]:
+    """Per command, the steps it took to be walked (naogait.engine.response)."""
+    out = []
+    for r in response:
+        vx, vy, om = r.commanded
+        ask = f"  {r.t:5.2f} s: ({vx:.3f}, {vy:.3f} m/s, {math.degrees(om):.1f} deg/s) "
+        if r.steps == 0:
+            out.append(ask + "held without a step")
+        elif r.steps > 0:
+            out.append(ask + f"walked after {r.steps} steps")
+        else:
+            a, b, c = r.reached
+            out.append(ask + f"not reached (its last stride {a:.3f}, {b:.3f} m/s, "
+                             f"{math.degrees(c):.1f} deg/s)")  # fmt: skip
+    return out

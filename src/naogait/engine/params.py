@@ -49,7 +49,7 @@ class EngineParams:
     step_time: float = 0.36
     lift: float = 0.02
     torso_height: float = 0.31
-    width: float = 0.10
+    width: float = 0.12
     start_time: float = 0.4
     stop_time: float = 0.4
     max_vx: float = 0.3

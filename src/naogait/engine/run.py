@@ -11,8 +11,11 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from naogait.engine.core import WalkEngine
 from naogait.engine.motion import Command, EngineMotion
 from naogait.engine.params import EngineParams
+from naogait.engine.response import CommandResponse, command_response
+from naogait.engine.steps import clip_command
 from naogait.errors import ParameterError
 from naogait.files import read_toml, strict_keys
 from naogait.model import constants as c
@@ -36,7 +39,9 @@ class EngineWalk:
     ``velocity`` (vx, vy [m/s], turn [rad/s]) of its last ``window`` seconds in its own heading
     frame, the ``footsteps`` it took (side, x, y, yaw), the engine's ``warnings`` and modes,
     the ticks whose poses the IK could not reach (``unreachable``: the last targets kept), and
-    how it fell (``cause``, as the robustness trials say it; "" if it did not)."""
+    how it fell (``cause``, as the robustness trials say it; "" if it did not), and per
+    command how many steps it took to walk at it (``response``,
+    :mod:`naogait.engine.response`)."""
 
     fell: bool
     t_fall: float
@@ -47,6 +52,7 @@ class EngineWalk:
     modes: tuple[str, ...]
     unreachable: int = 0
     cause: str = ""
+    response: tuple[CommandResponse, ...] = ()
 
     def summary(self) -> dict[str, object]:
         x, y, th = self.final_pose
@@ -61,6 +67,7 @@ class EngineWalk:
             "modes": list(self.modes),
             "unreachable_ticks": self.unreachable,
             "warnings": list(self.warnings),
+            "commands": [r.summary() for r in self.response],
         }
 
 
@@ -221,7 +228,20 @@ def _walk(
         modes,
         int(motion.unreachable[i]),
         fall_cause(quat_to_matrix(quat[k]), cfg) if fell else "",
+        _response(motion, e, pos[: k + 1, :2], heading[: k + 1], cfg.timestep),
     )
+
+
+def _response(
+    motion: EngineMotion, e: WalkEngine, pos_xy: np.ndarray, heading: np.ndarray, dt: float
+) -> tuple[CommandResponse, ...]:
+    """The walk's :func:`~naogait.engine.response.command_response`: the commands as the
+    engine clips them (those a goal replaces left out), its exchanges at the ticks' starts."""
+    end = motion.goal_time if motion.goal is not None else math.inf
+    walked = [(t, vx, vy, w) for t, vx, vy, w in motion.commands if t < end]
+    cmds = [(t, *clip_command([vx, vy, w], e.p, e.lim)[0]) for t, vx, vy, w in walked]
+    exchanges = [x - e.dt for x in e.exchanges]
+    return command_response(cmds, exchanges, pos_xy, heading, dt)  # type: ignore[arg-type]
 
 
 def load_commands(path: str | Path) -> list[Command]:
