@@ -2,19 +2,22 @@
 push limits, and the command sequence of issue 29.
 
 Usage: .venv/bin/python tools/measure_engine.py [speeds] [trials] [pushes] [sequence]
-       [sequence_pushes]
-(all by default; on this project's 2-core machine about 4 min in all: the trials and pushes
-over two worker processes). Prints ``key = value`` lines, the figures of docs/engine.md
-"Measured".
+       [sequence_pushes] [widths]
+(all but ``widths`` by default; on this project's 2-core machine 5 min 18 s in all: the trials
+and pushes over two worker processes; ``widths``, the stance-width comparison, about 30 min).
+Prints ``key = value`` lines, the figures of docs/engine.md "Measured" and "The stance
+width".
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import sys
 
 from naogait.engine.evaluate import engine_trials
 from naogait.engine.motion import straight
+from naogait.engine.params import EngineParams
 from naogait.engine.pushes import engine_pushes
 from naogait.engine.run import engine_walk
 
@@ -58,22 +61,22 @@ TRIALS = {
 }
 
 
-def trials() -> dict[str, float]:
+def trials(params: EngineParams | None = None, prefix: str = "engine.trials") -> dict[str, float]:
     out: dict[str, float] = {}
     for name, v in TRIALS.items():
-        r = engine_trials(straight(*v), 10.0, 200, 0, threads=2)
-        out[f"engine.trials.{name}.survival_pct"] = 100 * r.survival_rate
-        out[f"engine.trials.{name}.ci_lo_pct"] = 100 * r.ci95[0]
-        out[f"engine.trials.{name}.ci_hi_pct"] = 100 * r.ci95[1]
+        r = engine_trials(straight(*v), 10.0, 200, 0, params=params, threads=2)
+        out[f"{prefix}.{name}.survival_pct"] = 100 * r.survival_rate
+        out[f"{prefix}.{name}.ci_lo_pct"] = 100 * r.ci95[0]
+        out[f"{prefix}.{name}.ci_hi_pct"] = 100 * r.ci95[1]
         # what the survivors walked: the mean of their last 2 s, the share that reached the
         # command (naogait.engine.response) and the median steps it took them
         ok = [w for w in r.walks if not w.fell]
         steps = sorted(w.response[-1].steps for w in ok if w.response[-1].steps >= 0)
         for i, key in enumerate(("vx", "vy", "turn_deg")):
             mean = sum(w.velocity[i] for w in ok) / max(len(ok), 1)
-            out[f"engine.trials.{name}.walked_{key}"] = math.degrees(mean) if i == 2 else mean
-        out[f"engine.trials.{name}.reached_pct"] = 100 * len(steps) / max(len(ok), 1)
-        out[f"engine.trials.{name}.steps_median"] = float(steps[len(steps) // 2]) if steps else -1.0
+            out[f"{prefix}.{name}.walked_{key}"] = math.degrees(mean) if i == 2 else mean
+        out[f"{prefix}.{name}.reached_pct"] = 100 * len(steps) / max(len(ok), 1)
+        out[f"{prefix}.{name}.steps_median"] = float(steps[len(steps) // 2]) if steps else -1.0
     return out
 
 
@@ -130,7 +133,11 @@ def sequence() -> dict[str, float]:
 
 
 def sequence_pushes(
-    trials: int = 100, impulse: float = 1.5, every: float = 3.0
+    trials: int = 100,
+    impulse: float = 1.5,
+    every: float = 3.0,
+    params: EngineParams | None = None,
+    prefix: str = "engine.sequence_pushes",
 ) -> dict[str, float]:
     """The command sequence in ``trials`` worlds, each pushed by ``impulse`` [N s] over 0.1 s
     every ``every`` [s] from 3 s on, in a direction drawn per push (seed: the trial): the
@@ -159,15 +166,30 @@ def sequence_pushes(
     with WorldPool(2) as pool:
         walks = []
         for a in range(0, trials, 16):
-            walks += pool.walk(SEQUENCE, 20.0, cfg=cfg, worlds=min(16, trials - a),
+            walks += pool.walk(SEQUENCE, 20.0, params, cfg=cfg, worlds=min(16, trials - a),
                                extra=extra[a : a + 16], sim=sim)  # fmt: skip
     ok = sum(not w.fell for w in walks)
     lo, hi = wilson(ok, trials)
     return {
-        "engine.sequence_pushes.survival_pct": 100 * ok / trials,
-        "engine.sequence_pushes.ci_lo_pct": 100 * lo,
-        "engine.sequence_pushes.ci_hi_pct": 100 * hi,
+        f"{prefix}.survival_pct": 100 * ok / trials,
+        f"{prefix}.ci_lo_pct": 100 * lo,
+        f"{prefix}.ci_hi_pct": 100 * hi,
     }
+
+
+#: The stance widths docs/engine.md compares ("The stance width") [m].
+WIDTHS = (0.10, 0.11, 0.12, 0.125, 0.13)
+
+
+def widths() -> dict[str, float]:
+    """The perturbed trials and the pushed command sequence at each of :data:`WIDTHS` (about
+    6 min a width here)."""
+    out: dict[str, float] = {}
+    for w in WIDTHS:
+        p = dataclasses.replace(EngineParams(), width=w)
+        out |= trials(p, f"engine.width.{w:g}.trials")
+        out |= sequence_pushes(params=p, prefix=f"engine.width.{w:g}.sequence_pushes")
+    return out
 
 
 GROUPS = {
@@ -176,9 +198,10 @@ GROUPS = {
     "pushes": pushes,
     "sequence": sequence,
     "sequence_pushes": sequence_pushes,
+    "widths": widths,
 }
 
 if __name__ == "__main__":
-    for name in sys.argv[1:] or list(GROUPS):
+    for name in sys.argv[1:] or [g for g in GROUPS if g != "widths"]:
         for k, v in GROUPS[name]().items():
             print(f"{k} = {v:.6g}", flush=True)
