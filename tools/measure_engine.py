@@ -99,6 +99,7 @@ def sequence() -> dict[str, float]:
     (:mod:`naogait.engine.response`), the servos held at their torque limit longer than the
     export allows."""
     from naogait.engine.export_checks import saturation
+    from naogait.engine.response import stride_velocity
     from naogait.engine.run import run_engine
     from naogait.sim.config import SimConfig
     from naogait.spatial import quat_to_matrix, yaw
@@ -118,13 +119,10 @@ def sequence() -> dict[str, float]:
     for k, (_t, vx, vy, turn) in enumerate(SEQUENCE):
         a, b = (round(t / cfg.timestep) for t in (ends[k] - 1.0, ends[k]))
         b = min(b, len(pos) - 1)
-        d, mid = pos[b, :2] - pos[a, :2], float(h[b])
-        dt = (b - a) * cfg.timestep
-        out[f"engine.sequence.{k}.vx"] = (math.cos(mid) * d[0] + math.sin(mid) * d[1]) / dt
-        out[f"engine.sequence.{k}.vy"] = (-math.sin(mid) * d[0] + math.cos(mid) * d[1]) / dt
-        out[f"engine.sequence.{k}.turn_deg"] = math.degrees(
-            math.remainder(float(h[b] - h[a]), 2 * math.pi) / dt
-        )
+        v = stride_velocity(a, b, pos[:, :2], h, cfg.timestep)
+        out[f"engine.sequence.{k}.vx"] = v[0]
+        out[f"engine.sequence.{k}.vy"] = v[1]
+        out[f"engine.sequence.{k}.turn_deg"] = math.degrees(v[2])
         out[f"engine.sequence.{k}.steps_to_reach"] = float(w.response[k].steps)
         out[f"engine.sequence.{k}.commanded_vx"] = vx
         out[f"engine.sequence.{k}.commanded_vy"] = vy

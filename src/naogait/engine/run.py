@@ -14,7 +14,7 @@ import numpy as np
 from naogait.engine.core import WalkEngine
 from naogait.engine.motion import Command, EngineMotion
 from naogait.engine.params import EngineParams
-from naogait.engine.response import CommandResponse, command_response
+from naogait.engine.response import CommandResponse, command_response, stride_velocity
 from naogait.engine.steps import clip_command
 from naogait.errors import ParameterError
 from naogait.files import read_toml, strict_keys
@@ -210,19 +210,14 @@ def _walk(
     final = (float(pos[k, 0] - x0), float(pos[k, 1] - y0), float(heading[k] - start_yaw))
     m = max(1, round(window / cfg.timestep))
     a = max(0, k - m)
-    dt = (k - a) * cfg.timestep or 1.0
-    d = pos[k, :2] - pos[a, :2]
-    h = float(heading[k])
-    vx = (math.cos(h) * d[0] + math.sin(h) * d[1]) / dt
-    vy = (-math.sin(h) * d[0] + math.cos(h) * d[1]) / dt
-    w = math.remainder(float(heading[k] - heading[a]), 2 * math.pi) / dt
+    velocity = stride_velocity(a, k, pos[:, :2], heading, cfg.timestep) if k > a else (0.0,) * 3
     e = motion.engines[i]
     modes = tuple(dict.fromkeys(row[i] for row in motion.log_mode))
     return EngineWalk(
         fell,
         k * cfg.timestep if fell else -1.0,
         final,
-        (vx, vy, w),
+        velocity,
         tuple(e.steps),
         tuple(dict.fromkeys(motion.warnings)),
         modes,
@@ -238,10 +233,13 @@ def _response(
     """The walk's :func:`~naogait.engine.response.command_response`: the commands as the
     engine clips them (those a goal replaces left out), its exchanges at the ticks' starts."""
     end = motion.goal_time if motion.goal is not None else math.inf
-    walked = [(t, vx, vy, w) for t, vx, vy, w in motion.commands if t < end]
-    cmds = [(t, *clip_command([vx, vy, w], e.p, e.lim)[0]) for t, vx, vy, w in walked]
+    cmds = []
+    for t, vx, vy, w in motion.commands:
+        if t < end:
+            cx, cy, cw = clip_command([vx, vy, w], e.p, e.lim)[0]
+            cmds.append((t, cx, cy, cw))
     exchanges = [x - e.dt for x in e.exchanges]
-    return command_response(cmds, exchanges, pos_xy, heading, dt)  # type: ignore[arg-type]
+    return command_response(cmds, exchanges, pos_xy, heading, dt)
 
 
 def load_commands(path: str | Path) -> list[Command]:
