@@ -31,8 +31,9 @@ The public API (``import naogait as ng``); SI units everywhere (m, kg, s, rad, N
   (local threads or Ray);
 * the 3D replay: :func:`replay_data`, :func:`replay_page`;
 * one robot's servos: :func:`export_excitation` (the stand script), :func:`identify` (fit a
-  recording -> :class:`RobotProfile` of :class:`JointServo`), :func:`load_profile`
-  (``SimConfig().with_profile(p)``; docs/sysid.md);
+  recording -> :class:`RobotProfile` of :class:`JointServo`), :func:`one_foot_excitation`
+  and :func:`identify_loaded` (the position gains from a one-foot recording ->
+  :class:`LoadedFit`), :func:`load_profile` (``SimConfig().with_profile(p)``; docs/sysid.md);
 * errors: :class:`NaogaitError` and its subclasses in :mod:`naogait.errors`.
 
 Subpackages mirror the pipeline: ``model`` (robot data, MDH kinematics, MJCF/URDF), ``gait``,
@@ -153,6 +154,9 @@ _API = {
     "JointServo": ("naogait.model.profile", "JointServo"),
     "load_profile": ("naogait.model.profile", "load_profile"),
     "identify": ("naogait.sysid.fit", "identify"),
+    "identify_loaded": ("naogait.sysid.loaded", "identify_loaded"),
+    "LoadedFit": ("naogait.sysid.loaded", "LoadedFit"),
+    "one_foot_excitation": ("naogait.sysid.one_foot", "one_foot_excitation"),
     "export_excitation": ("naogait.export.excitation", "export_excitation"),
     "engine_trials": ("naogait.engine.evaluate", "engine_trials"),
     "engine_pushes": ("naogait.engine.pushes", "engine_pushes"),

@@ -30,4 +30,24 @@ def sysid_figure(fits: Sequence[Any]) -> Figure:
     return fig
 
 
-__all__ = ["sysid_figure"]
+def one_foot_figure(fits: Sequence[Any]) -> Figure:
+    """One panel per :class:`~naogait.sysid.loaded.LoadedFit`: the measured sag [mrad]
+    against the joint's load [N m] on one foot, and the fitted line (slope 1/kp)."""
+    cols = min(5, len(fits))
+    rows = math.ceil(len(fits) / cols)
+    fig = Figure(figsize=(3.2 * cols, 2.8 * rows), layout="constrained")
+    for k, f in enumerate(fits):
+        ax = fig.add_subplot(rows, cols, k + 1)
+        ax.plot(f.torque, f.sag * 1e3, ".", ms=1.0, alpha=0.4, label="measured")
+        order = np.argsort(f.torque)
+        ax.plot(f.torque[order], f.predicted[order] * 1e3, lw=1.0, label="fit")
+        flag = "" if f.trusted else " (not linear)"
+        ax.set_title(f"{f.joint}: kp {f.kp:.0f}{flag}", fontsize=9)
+        ax.set_xlabel("load [N m]")
+        ax.set_ylabel("sag [mrad]")
+        if k == 0:
+            ax.legend(fontsize=8)
+    return fig
+
+
+__all__ = ["one_foot_figure", "sysid_figure"]

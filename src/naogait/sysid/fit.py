@@ -18,7 +18,7 @@ run a P controller it and ``damping`` act alike; docs/sysid.md).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from types import MappingProxyType
 from typing import Any, Final
@@ -139,16 +139,23 @@ def identify(
     source: str = "",
     progress: Callable[[str], None] | None = None,
     held: tuple[str, ...] = HELD,
+    kp: Mapping[str, float] | None = None,
 ) -> tuple[RobotProfile, list[JointFit]]:
     """Fit every joint of ``joints`` (:func:`fit_joint`) in two passes: each with the other
     joints nominal, then each again with the others' first-pass numbers (a held joint's servo
     shapes the excited one's motion: a hip roll swings the whole leg), the ``held`` numbers
-    nominal; the profile (latency: the median over the joints) and the fits."""
+    nominal and the joints of ``kp`` [N m/rad] (e.g. from a one-foot recording,
+    :mod:`naogait.sysid.loaded`) held at that gain; the profile (latency: the median over the
+    joints) and the fits."""
+    gains = dict(kp or {})
     first = {}
     for j in joints:
         if progress:
             progress(f"fitting {j}")
-        first[j] = fit_joint(j, t, q_cmd, q_meas, held=held)
+        start, own = None, held
+        if j in gains:
+            start, own = replace(nominal(j), kp=gains[j]), (*held, "kp")
+        first[j] = fit_joint(j, t, q_cmd, q_meas, start=start, held=own)
     fits = []
     for j in joints:
         if progress:
@@ -157,8 +164,9 @@ def identify(
             joints=MappingProxyType({k: f.servo for k, f in first.items() if k != j})
         )
         f0 = first[j]
+        own = (*held, "kp") if j in gains else held
         fits.append(
-            fit_joint(j, t, q_cmd, q_meas, others, REFIT_ITERS, f0.servo, f0.latency_ticks, held)
+            fit_joint(j, t, q_cmd, q_meas, others, REFIT_ITERS, f0.servo, f0.latency_ticks, own)
         )
     latency = float(np.median([f.latency_ticks for f in fits])) * TICK
     profile = RobotProfile(

@@ -58,6 +58,48 @@ def synthesize(
     return out
 
 
+def synthesize_one_foot(
+    t: np.ndarray,
+    q_cmd: np.ndarray,
+    servo: ServoParams | None = None,
+    latency_ticks: int = 1,
+    noise: float = NOISE,
+    quantum: float = QUANTUM,
+    seed: int = 0,
+) -> tuple[np.ndarray, np.ndarray]:
+    """What a robot on the floor with ``servo``'s numbers records told ``q_cmd`` (N, 24)
+    [rad] at times ``t`` (10-ms grid; the one-foot excitation, :mod:`naogait.sysid.one_foot`):
+    the measured angles (N, 24) [rad] (the legs' with ``noise`` and ``quantum`` as in
+    :func:`synthesize`; the others the commands) and the 8 FSRs (N, 8) [kg, as NAOqi
+    reports them]. naogait's simulation (the measured sole, the servos angle-only), the
+    commands reaching the motors ``latency_ticks`` 10-ms ticks late."""
+    from naogait.kinematics.joints import joints_from_angles
+    from naogait.sim.config import SimConfig
+    from naogait.sim.model import sim_model
+    from naogait.sim.motion import Playback
+    from naogait.sim.sensing import SensorReader
+    from naogait.sim.simulator import Simulator
+
+    cfg = SimConfig(command_delay=0.01 * latency_ticks)
+    sim = sim_model(servo or ServoParams(), cfg.timestep, sole_name=cfg.sole, robot=cfg.robot)
+    data = mujoco.MjData(sim.mj)
+    sim.set_posture(data, q_cmd[0])
+    run = Simulator(sim, cfg).run(Playback(joints_from_angles(t, q_cmd)), sim.state(data))
+    states, sensors = run.world(0)
+    per = round(0.01 / cfg.timestep)
+    at = run.n_settle - 1 + per * np.arange(len(t))  # the state at each tick's instant
+    read = SensorReader(sim, cfg.fsr_max)(sensors[at], states[at, 1 : 1 + sim.mj.nq])
+    cols = [c.JOINT_INDEX[j] for j in _ENCODED]
+    enc = read.q[:, cols]
+    rng = np.random.default_rng(seed)
+    enc = enc + rng.normal(0.0, noise, enc.shape) if noise > 0 else enc
+    if quantum > 0:
+        enc = np.round(enc / quantum) * quantum
+    out = q_cmd.copy()
+    out[:, cols] = enc
+    return out, read.fsr / 9.81
+
+
 def perturbed(
     joints: Sequence[str], seed: int, spread: float = 0.2, armature: bool = False
 ) -> dict[str, JointServo]:
@@ -76,17 +118,29 @@ def perturbed(
     return out
 
 
-def recording_csv(t: np.ndarray, q_cmd: np.ndarray, q_meas: np.ndarray) -> str:
+def recording_csv(
+    t: np.ndarray, q_cmd: np.ndarray, q_meas: np.ndarray, fsr: np.ndarray | None = None
+) -> str:
     """A recording's CSV text in the layout the exported excitation script writes (time [s];
-    per leg joint its measured and commanded angle [rad],
-    :mod:`naogait.export.recordings`)."""
+    per leg joint its measured and commanded angle [rad]; with the 8 FSRs [kg] (a one-foot
+    recording) every joint's measured angle too, :mod:`naogait.export.recordings`)."""
+    measured = _ENCODED if fsr is None else c.JOINT_NAMES
+    mcols = [c.JOINT_INDEX[j] for j in measured]
     cols = [c.JOINT_INDEX[j] for j in _ENCODED]
-    header = ["time"] + [j for j in _ENCODED] + [f"{j}/Command" for j in _ENCODED]
+    header = ["time"] + list(measured) + [f"{j}/Command" for j in _ENCODED]
+    header += list(c.FSR_KEYS) if fsr is not None else []
     rows = [",".join(header)]
     for k in range(len(t)):
-        vals = [t[k], *q_meas[k, cols], *q_cmd[k, cols]]
+        vals = [t[k], *q_meas[k, mcols], *q_cmd[k, cols], *(() if fsr is None else fsr[k])]
         rows.append(",".join(f"{v:.9g}" for v in vals))
     return "\n".join(rows) + "\n"
 
 
-__all__ = ["NOISE", "QUANTUM", "perturbed", "recording_csv", "synthesize"]
+__all__ = [
+    "NOISE",
+    "QUANTUM",
+    "perturbed",
+    "recording_csv",
+    "synthesize",
+    "synthesize_one_foot",
+]
