@@ -64,6 +64,7 @@ def test_scripts_are_python2_and_python3_and_call_real_apis(sdk: str) -> None:
     from naogait.export.closed_loop import closed_loop_script
     from naogait.export.excitation import excitation_script
     from naogait.export.lola import lola_script
+    from naogait.export.one_foot import one_foot_script
     from naogait.lola import client, codec, motions
 
     params = ScriptParams("127.0.0.1", 9559, 50.0, 4.0)
@@ -71,7 +72,8 @@ def test_scripts_are_python2_and_python3_and_call_real_apis(sdk: str) -> None:
     py2 = driver.Driver(pygram.python_grammar_no_print_statement, convert=pytree.convert)
     robot_code = map(inspect.getsource, (guard, core, codec, client, motions, *MODULES.values()))
     scripts = (closed_loop_script(sdk, params), engine_script(sdk, params),
-               excitation_script(sdk, params), lola_script("engine", 4.0))  # fmt: skip
+               excitation_script(sdk, params), one_foot_script(sdk, params),
+               lola_script("engine", 4.0))  # fmt: skip
     for source in (text, *scripts, *robot_code):
         compile(source, "play.py", "exec")  # Python 3
         py2.parse_string(source)  # Python 2.7 grammar

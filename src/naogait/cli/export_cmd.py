@@ -59,7 +59,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         "--excitation",
         metavar="JOINTS",
         help="instead of a GAIT: the identification script for a robot on a stand, exciting "
-        "JOINTS one at a time (legs, or comma-separated leg motors; docs/sysid.md)",
+        "JOINTS one at a time (legs, or comma-separated leg motors), or with one-foot the "
+        "robot on the floor standing on each foot in turn (docs/sysid.md)",
     )
     p.add_argument(
         "--sdk",
@@ -127,7 +128,7 @@ def _run_excitation(args: argparse.Namespace) -> int:
             ("--slope", args.slope),
             ("--no-sim-check", args.no_sim_check),
             ("--arm-swing", args.arm_swing != 0.0),
-            ("--robot-profile", args.robot_profile),
+            ("--robot-profile", args.robot_profile and args.excitation != "one-foot"),
             *((f"--{n.replace('_', '-')}", getattr(args, n) is not None) for n in ENGINE_ONLY),
         )
         if bad
@@ -138,9 +139,27 @@ def _run_excitation(args: argparse.Namespace) -> int:
     params = ScriptParams(ip, args.port, 100.0, args.transition)
     if not params.local:
         raise UsageError(f"--ip {ip}: the excitation samples every 10 ms on the robot (127.0.0.1)")
+    if args.excitation == "one-foot":
+        return _run_one_foot(args, params)
     joints = joints_arg(args.excitation, "--excitation")
     out = output_dir(args.naoqi, force=args.force, what="--naoqi")
     for f in export_excitation(joints, out, args.sdk, params):
+        print(f"wrote {f}")
+    return 0
+
+
+def _run_one_foot(args: argparse.Namespace, params: ScriptParams) -> int:
+    """``export --excitation one-foot``: the one-foot identification folder, checked in
+    simulation with ``--robot-profile``'s servos (default: the nominal ones)."""
+    from naogait.export.one_foot import export_one_foot
+    from naogait.model.actuation import ServoParams
+    from naogait.model.profile import load_profile
+
+    servo = ServoParams()
+    if args.robot_profile:
+        servo = ServoParams(joints=load_profile(args.robot_profile).joints)
+    out = output_dir(args.naoqi, force=args.force, what="--naoqi")
+    for f in export_one_foot(out, args.sdk, params, servo):
         print(f"wrote {f}")
     return 0
 

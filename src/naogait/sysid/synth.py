@@ -5,7 +5,7 @@ V5's encoder quantisation, sensor noise and a command-to-encoder latency."""
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Final
+from typing import Any, Final
 
 import mujoco
 import numpy as np
@@ -58,21 +58,13 @@ def synthesize(
     return out
 
 
-def synthesize_one_foot(
-    t: np.ndarray,
-    q_cmd: np.ndarray,
-    servo: ServoParams | None = None,
-    latency_ticks: int = 1,
-    noise: float = NOISE,
-    quantum: float = QUANTUM,
-    seed: int = 0,
-) -> tuple[np.ndarray, np.ndarray]:
-    """What a robot on the floor with ``servo``'s numbers records told ``q_cmd`` (N, 24)
-    [rad] at times ``t`` (10-ms grid; the one-foot excitation, :mod:`naogait.sysid.one_foot`):
-    the measured angles (N, 24) [rad] (the legs' with ``noise`` and ``quantum`` as in
-    :func:`synthesize`; the others the commands) and the 8 FSRs (N, 8) [kg, as NAOqi
-    reports them]. naogait's simulation (the measured sole, the servos angle-only), the
-    commands reaching the motors ``latency_ticks`` 10-ms ticks late."""
+def simulate_one_foot(
+    t: np.ndarray, q_cmd: np.ndarray, servo: ServoParams | None = None, latency_ticks: int = 1
+) -> Any:
+    """What a robot on the floor with ``servo``'s numbers reads, exactly, at each 10-ms tick
+    ``t`` [s] told ``q_cmd`` (N, 24) [rad] (:class:`~naogait.sim.motion.Sensors`: its angles
+    [rad], FSRs [N], inertial angles [rad] ...): naogait's simulation (the measured sole, the
+    servos angle-only), the commands reaching the motors ``latency_ticks`` ticks late."""
     from naogait.kinematics.joints import joints_from_angles
     from naogait.sim.config import SimConfig
     from naogait.sim.model import sim_model
@@ -88,7 +80,24 @@ def synthesize_one_foot(
     states, sensors = run.world(0)
     per = round(0.01 / cfg.timestep)
     at = run.n_settle - 1 + per * np.arange(len(t))  # the state at each tick's instant
-    read = SensorReader(sim, cfg.fsr_max)(sensors[at], states[at, 1 : 1 + sim.mj.nq])
+    return SensorReader(sim, cfg.fsr_max)(sensors[at], states[at, 1 : 1 + sim.mj.nq])
+
+
+def synthesize_one_foot(
+    t: np.ndarray,
+    q_cmd: np.ndarray,
+    servo: ServoParams | None = None,
+    latency_ticks: int = 1,
+    noise: float = NOISE,
+    quantum: float = QUANTUM,
+    seed: int = 0,
+) -> tuple[np.ndarray, np.ndarray]:
+    """What a robot on the floor with ``servo``'s numbers records told ``q_cmd`` (N, 24)
+    [rad] at times ``t`` (10-ms grid; the one-foot excitation, :mod:`naogait.sysid.one_foot`;
+    :func:`simulate_one_foot`): the measured angles (N, 24) [rad] (the legs' with ``noise``
+    and ``quantum`` as in :func:`synthesize`; the others the commands) and the 8 FSRs (N, 8)
+    [kg, as NAOqi reports them]."""
+    read = simulate_one_foot(t, q_cmd, servo, latency_ticks)
     cols = [c.JOINT_INDEX[j] for j in _ENCODED]
     enc = read.q[:, cols]
     rng = np.random.default_rng(seed)
@@ -141,6 +150,7 @@ __all__ = [
     "QUANTUM",
     "perturbed",
     "recording_csv",
+    "simulate_one_foot",
     "synthesize",
     "synthesize_one_foot",
 ]
