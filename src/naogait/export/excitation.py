@@ -105,6 +105,46 @@ def excitation_json(joints: Sequence[str]) -> dict[str, Any]:
     }
 
 
+#: The identification scripts' ``main`` up to their preflight: the options, the refusal to
+#: run anywhere but on the robot, the manifest, the spec file ({spec}), the connection
+#: ({connect}); ``--out``'s default ({out}).
+LOCAL_MAIN: Final = """def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--ip", default=DEFAULT_IP)
+    parser.add_argument("--port", type=int, default=DEFAULT_PORT)
+    parser.add_argument("--out", default="{out}")
+    args = parser.parse_args()
+    if args.ip not in ("127.0.0.1", "localhost", "::1"):
+        print("naogait: refused: the 10-ms sampling runs on the robot: copy this folder to it "
+              "and run the script there (--ip 127.0.0.1); docs/sysid.md", file=sys.stderr)
+        return 2
+    try:
+        guard.verify_manifest(here, SCRIPT)
+        ex = load("{spec}")
+    except guard.Refusal as exc:
+        print("naogait: refused: %s" % exc, file=sys.stderr)
+        return 2
+    limits = ex["guard"]
+{connect}
+    names = ex["names"]"""
+
+
+#: The identification scripts' last lines: restore life and motion, write the recording.
+LOCAL_END: Final = """        guard.restore(life, motion, saved)
+        guard.write_csv(args.out, ["time"] + list(KEYS), rows)
+        print("recorded %d samples to %s" % (len(rows), args.out))
+    return code
+
+
+if __name__ == "__main__":
+    sys.exit(main())"""
+
+
+def local_main(sdk: Sdk, spec: str, out: str) -> str:
+    """:data:`LOCAL_MAIN` for ``sdk``, the spec file ``spec``, the recording ``out``."""
+    return LOCAL_MAIN.format(connect=CONNECT[sdk], spec=spec, out=out)
+
+
 _BODY: Final = '''
 KEYS = {keys}
 N = {n}
@@ -133,25 +173,7 @@ def sample(memory, running, limits, rows):
         k += 1
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--ip", default=DEFAULT_IP)
-    parser.add_argument("--port", type=int, default=DEFAULT_PORT)
-    parser.add_argument("--out", default="excitation.csv")
-    args = parser.parse_args()
-    if args.ip not in ("127.0.0.1", "localhost", "::1"):
-        print("naogait: refused: the 10-ms sampling runs on the robot: copy this folder to it "
-              "and run the script there (--ip 127.0.0.1); docs/sysid.md", file=sys.stderr)
-        return 2
-    try:
-        guard.verify_manifest(here, SCRIPT)
-        ex = load("excitation.json")
-    except guard.Refusal as exc:
-        print("naogait: refused: %s" % exc, file=sys.stderr)
-        return 2
-    limits = ex["guard"]
-{connect}
-    names = ex["names"]
+{main}
     rows, saved, moved, code = [], None, False, 0
     try:
         guard.preflight_stand(memory, dict(limits, temperature_max=limits["start_temperature"]))
@@ -179,14 +201,7 @@ def main():
     finally:
         if moved:
             motion.stiffnessInterpolation(names, 0.0, 1.0)
-        guard.restore(life, motion, saved)
-        guard.write_csv(args.out, ["time"] + list(KEYS), rows)
-        print("recorded %d samples to %s" % (len(rows), args.out))
-    return code
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+{end}
 '''
 
 
@@ -195,7 +210,10 @@ def excitation_script(sdk: Sdk, params: ScriptParams) -> str:
     name = script_name(sdk)
     doc = "Excite a Nao's leg joints on a stand and record them for naogait sysid."
     text = head(sdk, name, doc, params) + _BODY.format(
-        keys=repr(list(KEYS)), n=len(c.ALL_LEG_JOINTS), connect=CONNECT[sdk]
+        keys=repr(list(KEYS)),
+        n=len(c.ALL_LEG_JOINTS),
+        main=local_main(sdk, "excitation.json", "excitation.csv"),
+        end=LOCAL_END,
     )
     compile(text, name, "exec")  # a syntax error here is a naogait bug
     return text
@@ -206,27 +224,38 @@ def export_excitation(
 ) -> list[Path]:
     """Write the identification folder (module docstring) for ``joints``."""
     spec = excitation_json(joints)
-    files = {
-        "excitation.json": robot_json(spec),
-        GUARD_FILE: inspect.getsource(guard),
-        script_name(sdk): excitation_script(sdk, params),
-    }
-    manifest = {
-        "naogait": __version__,
-        "mode": "excitation",
-        "sdk": sdk,
-        "joints": list(joints),
-        "duration_s": spec["duration_s"],
-        "forced": [],
-    }
+    extra = {"joints": list(joints)}
+    script = excitation_script(sdk, params)
+    return write_identification(out, "excitation.json", spec, script_name(sdk), script, sdk,
+                                "excitation", extra)  # fmt: skip
+
+
+def write_identification(
+    out: Path,
+    spec_name: str,
+    spec: dict[str, Any],
+    name: str,
+    script: str,
+    sdk: Sdk,
+    mode: str,
+    extra: dict[str, Any] | None = None,
+) -> list[Path]:
+    """Write an identification folder: the spec ``spec_name``, the guard, the script
+    ``name`` and the manifest (``mode``, the spec's duration, ``extra``)."""
+    files = {spec_name: robot_json(spec), GUARD_FILE: inspect.getsource(guard), name: script}
+    manifest = {"naogait": __version__, "mode": mode, "sdk": sdk, **(extra or {}),
+                "duration_s": spec["duration_s"], "forced": []}  # fmt: skip
     return write_export(out, files, manifest)
 
 
 __all__ = [
     "KEYS",
+    "LOCAL_MAIN",
     "STAND_LIMITS",
     "excitation_json",
     "excitation_script",
     "export_excitation",
+    "local_main",
     "script_name",
+    "write_identification",
 ]

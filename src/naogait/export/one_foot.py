@@ -23,7 +23,6 @@ saturated servo: the robot is sinking), a leg joint grows hotter than
 
 from __future__ import annotations
 
-import inspect
 from pathlib import Path
 from typing import Any, Final
 
@@ -31,18 +30,20 @@ import numpy as np
 
 from naogait.errors import UnsafeTrajectoryError
 from naogait.export import guard
-from naogait.export.bundle import robot_json
-from naogait.export.excitation import STAND_LIMITS, check_excitation
-from naogait.export.folder import write_export
+from naogait.export.excitation import (
+    LOCAL_END,
+    STAND_LIMITS,
+    check_excitation,
+    local_main,
+    write_identification,
+)
 from naogait.export.limits import guard_limits
-from naogait.export.naoqi import CONNECT, head
+from naogait.export.naoqi import head
 from naogait.export.recordings import command_key, temperature_key
 from naogait.export.script_params import ScriptParams, Sdk
 from naogait.model import constants as c
 from naogait.model.actuation import ServoParams
-from naogait.version import __version__
 
-GUARD_FILE: Final = "naogait_guard.py"
 SPEC_FILE: Final = "one_foot.json"
 #: What the script samples every 10 ms: every joint's encoder (the arms' and head's move the
 #: CoM: the fit needs them), per leg joint its command, current and temperature, the 8 FSRs,
@@ -154,25 +155,7 @@ def sample(memory, running, limits, rows):
         k += 1
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--ip", default=DEFAULT_IP)
-    parser.add_argument("--port", type=int, default=DEFAULT_PORT)
-    parser.add_argument("--out", default="one_foot.csv")
-    args = parser.parse_args()
-    if args.ip not in ("127.0.0.1", "localhost", "::1"):
-        print("naogait: refused: the 10-ms sampling runs on the robot: copy this folder to it "
-              "and run the script there (--ip 127.0.0.1); docs/sysid.md", file=sys.stderr)
-        return 2
-    try:
-        guard.verify_manifest(here, SCRIPT)
-        ex = load("{spec}")
-    except guard.Refusal as exc:
-        print("naogait: refused: %s" % exc, file=sys.stderr)
-        return 2
-    limits = ex["guard"]
-{connect}
-    names = ex["names"]
+{main}
     first = [[a] for a in ex["initialPosture"]]
     rows, saved, code = [], None, 0
     try:
@@ -199,14 +182,7 @@ def main():
         print("naogait: aborted, back on both feet: %s" % exc, file=sys.stderr)
         code = 3
     finally:
-        guard.restore(life, motion, saved)
-        guard.write_csv(args.out, ["time"] + list(KEYS), rows)
-        print("recorded %d samples to %s" % (len(rows), args.out))
-    return code
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+{end}
 '''
 
 
@@ -215,9 +191,9 @@ def one_foot_script(sdk: Sdk, params: ScriptParams) -> str:
     name = script_name(sdk)
     doc = "Stand a Nao on each foot in turn and record its servos' sag for naogait sysid."
     text = head(sdk, name, doc, params) + _BODY.format(
-        keys=repr(list(KEYS)), n=len(c.ALL_LEG_JOINTS), j=c.N_JOINTS, connect=CONNECT[sdk],
-        legs=repr([c.JOINT_NAMES.index(j) for j in c.ALL_LEG_JOINTS]), spec=SPEC_FILE,
-        back=repr(BACK),
+        keys=repr(list(KEYS)), n=len(c.ALL_LEG_JOINTS), j=c.N_JOINTS,
+        legs=repr([c.JOINT_NAMES.index(j) for j in c.ALL_LEG_JOINTS]),
+        main=local_main(sdk, SPEC_FILE, "one_foot.csv"), back=repr(BACK), end=LOCAL_END,
     )  # fmt: skip
     compile(text, name, "exec")  # a syntax error here is a naogait bug
     return text
@@ -229,19 +205,9 @@ def export_one_foot(
     """Write the one-foot identification folder (module docstring), checked in simulation
     with ``servo`` (default: the nominal servos)."""
     spec = one_foot_json(servo)
-    files = {
-        SPEC_FILE: robot_json(spec),
-        GUARD_FILE: inspect.getsource(guard),
-        script_name(sdk): one_foot_script(sdk, params),
-    }
-    manifest = {
-        "naogait": __version__,
-        "mode": "one-foot excitation",
-        "sdk": sdk,
-        "duration_s": spec["duration_s"],
-        "forced": [],
-    }
-    return write_export(out, files, manifest)
+    script = one_foot_script(sdk, params)
+    return write_identification(out, SPEC_FILE, spec, script_name(sdk), script, sdk,
+                                "one-foot excitation")  # fmt: skip
 
 
 __all__ = [

@@ -49,13 +49,17 @@ def synthesize(
     enc = np.vstack([[q_cmd[0][[c.JOINT_INDEX[j] for j in _ENCODED]]], sensors[0]])
     per = round(0.01 / model.opt.timestep)
     out = q_cmd.copy()
-    read = enc[::per][: len(t)]
-    rng = np.random.default_rng(seed)
-    read = read + rng.normal(0.0, noise, read.shape) if noise > 0 else read
-    if quantum > 0:
-        read = np.round(read / quantum) * quantum
+    read = encoders(enc[::per][: len(t)], noise, quantum, seed)
     out[: len(read), [c.JOINT_INDEX[j] for j in _ENCODED]] = read
     return out
+
+
+def encoders(q: np.ndarray, noise: float, quantum: float, seed: int) -> np.ndarray:
+    """The true angles ``q`` [rad] as the encoders read them: Gaussian ``noise`` [rad]
+    (seeded ``seed``) added, rounded to ``quantum`` [rad] (0: none of either)."""
+    rng = np.random.default_rng(seed)
+    read = q + rng.normal(0.0, noise, q.shape) if noise > 0 else q
+    return np.round(read / quantum) * quantum if quantum > 0 else read
 
 
 def simulate_one_foot(
@@ -99,13 +103,8 @@ def synthesize_one_foot(
     [kg, as NAOqi reports them]."""
     read = simulate_one_foot(t, q_cmd, servo, latency_ticks)
     cols = [c.JOINT_INDEX[j] for j in _ENCODED]
-    enc = read.q[:, cols]
-    rng = np.random.default_rng(seed)
-    enc = enc + rng.normal(0.0, noise, enc.shape) if noise > 0 else enc
-    if quantum > 0:
-        enc = np.round(enc / quantum) * quantum
     out = q_cmd.copy()
-    out[:, cols] = enc
+    out[:, cols] = encoders(read.q[:, cols], noise, quantum, seed)
     return out, read.fsr / 9.81
 
 
@@ -148,6 +147,7 @@ def recording_csv(
 __all__ = [
     "NOISE",
     "QUANTUM",
+    "encoders",
     "perturbed",
     "recording_csv",
     "simulate_one_foot",
