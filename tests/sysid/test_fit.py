@@ -115,3 +115,24 @@ def test_bad_recordings_are_refused_with_one_line(
     ):
         assert main(args) == 2
         assert capsys.readouterr().err.count("\n") == 1
+
+
+@pytest.mark.slow
+def test_a_held_gain_lets_the_ankle_pitchs_limit_come_back() -> None:
+    """With the gain known (the one-foot fit's), an ankle pitch whose ramps saturate: from
+    the nominal limit the fit stops at +20 % (1.30 mrad), the restart at 0.8 of it finds the
+    truth (measured damping +1.9 %, torque limit +3.1 %, 1.07 mrad); held to 5 %."""
+    from dataclasses import replace
+
+    from naogait.sysid.fit import nominal
+
+    true = perturbed(LEG_MOTORS, 1)["LAnklePitch"]
+    t, q = excitation(["LAnklePitch"])
+    servo = ServoParams(joints=MappingProxyType({"LAnklePitch": true}))
+    meas = synthesize(t, q, servo, latency_ticks=2, seed=1)
+    start = replace(nominal("LAnklePitch"), kp=true.kp)
+    f = fit_joint("LAnklePitch", t, q, meas, ticks=2, start=start, held=("armature", "kp"))
+    assert f.servo.kp == true.kp and "kp" not in f.sigma
+    for k in ("damping", "torque_limit"):
+        assert abs(getattr(f.servo, k) / getattr(true, k) - 1) < 0.05, k
+    assert f.rms < 0.0012

@@ -135,6 +135,7 @@ def _synthesize(args: argparse.Namespace, joints: tuple[str, ...]) -> int:
 def _fit(args: argparse.Namespace, joints: tuple[str, ...]) -> int:
     from naogait.files import write_atomic
     from naogait.model.profile import profile_toml
+    from naogait.sysid.loaded import gains_profile, with_gain_sigma
 
     inputs = [x for x in (args.recording, args.one_foot) if x]
     out = output_file(args.out, args.force, "--out", (".toml",), inputs) if args.out else None
@@ -144,9 +145,14 @@ def _fit(args: argparse.Namespace, joints: tuple[str, ...]) -> int:
     progress = (lambda m: print(f"naogait: {m}", flush=True)) if not args.json else None
     if args.recording:
         profile, fits = _stand(args, joints, gains, progress)
+    elif gains:
+        profile, fits = (
+            gains_profile(loaded, args.name, f"naogait sysid --one-foot {args.one_foot}"),
+            [],
+        )
     else:
-        profile, fits = _gains_only(args, joints, loaded), []
-    profile = _with_gain_sigma(profile, loaded)
+        raise UsageError("the one-foot recording fits no servo's kp (none stayed linear)")
+    profile = with_gain_sigma(profile, loaded)
     if out:
         write_atomic(out, profile_toml(profile))
     if plot:
@@ -199,44 +205,6 @@ def _stand(args: argparse.Namespace, joints: tuple[str, ...], gains: dict[str, f
         t, q_cmd, q_meas, joints, args.name, source,
         held=() if args.fit_armature else HELD, progress=progress, kp=gains,
     )  # fmt: skip
-
-
-def _gains_only(args: argparse.Namespace, joints: tuple[str, ...], loaded: list[Any]) -> Any:
-    """A profile from a one-foot recording alone: the fitted gains, the other numbers
-    nominal, the latency the fits' median."""
-    from dataclasses import replace
-    from types import MappingProxyType
-
-    import numpy as np
-
-    from naogait.model.profile import RobotProfile
-    from naogait.sysid.fit import TICK, nominal
-
-    trusted = [f for f in loaded if f.trusted]
-    if not trusted:
-        raise UsageError("the one-foot recording fits no servo's kp (none stayed linear)")
-    latency = round(float(np.median([f.latency_ticks for f in trusted]))) * TICK
-    return RobotProfile(
-        args.name,
-        MappingProxyType({f.joint: replace(nominal(f.joint), kp=f.kp) for f in trusted}),
-        latency,
-        residual=MappingProxyType({f.joint: f.rms for f in trusted}),
-        source=f"naogait sysid --one-foot {args.one_foot}",
-    )
-
-
-def _with_gain_sigma(profile: Any, loaded: list[Any]) -> Any:
-    """``profile`` with the one-foot fits' kp sigma in its sigma table."""
-    from dataclasses import replace
-    from types import MappingProxyType
-
-    sigma = {k: dict(v) for k, v in profile.sigma.items()}
-    for f in loaded:
-        if f.trusted and f.joint in profile.joints:
-            sigma.setdefault(f.joint, {})["kp"] = f.sigma
-    return replace(
-        profile, sigma=MappingProxyType({k: MappingProxyType(v) for k, v in sigma.items()})
-    )
 
 
 def _info(profile: Any, fits: list[Any], loaded: list[Any]) -> dict[str, Any]:

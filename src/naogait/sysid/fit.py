@@ -52,6 +52,12 @@ SCAN_FROZEN: Final = ("armature", "frictionloss")
 #: its gear ratio squared — the motor's and gearbox's, not the robot's wear — and on a stand
 #: it carries the scale a hanging foot cannot show (docs/sysid.md, "What is identified").
 HELD: Final = ("armature",)
+#: With the gain held, the full fit is also started from the nominal numbers (with that gain)
+#: and from them with these torque limits (factors of the nominal), the best kept: a
+#: saturating ramp makes the limit's valley non-convex (an ankle pitch started at the nominal
+#: limit stops at +20 % with 1.30 mrad of residual, at 0.8 of it reaches the truth, +3 %,
+#: 1.07 mrad: docs/sysid.md).
+RESTARTS: Final = (0.8,)
 #: The second pass's iterations.
 REFIT_ITERS: Final = 30
 
@@ -115,7 +121,14 @@ def fit_joint(
             costs.append((cost(fn, p), k))
         ticks = min(costs)[1]
     fn = prob.residual_fn(ticks)
-    best, res = solve(parameters(joint, nom, start, held), fn, iters)
+    first = start or nom
+    tries = [first]
+    if "kp" in held:  # the gain known (a one-foot fit): the others' valleys have minima
+        at = replace(nom, kp=first.kp)
+        tries += [at] * (at != first) + [replace(at, torque_limit=f * at.torque_limit)
+                                        for f in RESTARTS]  # fmt: skip
+    fits = [solve(parameters(joint, nom, s, held), fn, iters) for s in tries]
+    best, res = min(fits, key=lambda fit: cost(fn, fit[0]))
     residuals, preds, _ = fn(best.as_vector(), best, return_pred_all=True)
     _, half = sysid.calculate_intervals(residuals, res.jac)
     values = {k: float(best[k].value[0]) for k in NUMBERS}
@@ -196,6 +209,7 @@ __all__ = [
     "HELD",
     "MAX_LATENCY_TICKS",
     "NUMBERS",
+    "RESTARTS",
     "TICK",
     "JointFit",
     "fit_joint",

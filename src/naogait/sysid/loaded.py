@@ -23,7 +23,8 @@ flat on the floor (gravity along the sole's normal).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from types import MappingProxyType
 from typing import Final
 
 import numpy as np
@@ -33,6 +34,8 @@ from naogait.dynamics.newton_euler import inverse_dynamics
 from naogait.errors import RecordingError
 from naogait.model import constants as c
 from naogait.model import fk
+from naogait.model.profile import RobotProfile
+from naogait.sysid.problem import TICK, nominal
 from naogait.sysid.stand import LEG_MOTORS, delayed
 
 #: The motors a one-foot recording fits: every leg motor but the HipYawPitch (one motor
@@ -182,6 +185,32 @@ def identify_loaded(
     return [fit_loaded_joint(j, t, q_cmd, q_meas, torques, rows, ticks) for j in joints]
 
 
+def gains_profile(fits: Sequence[LoadedFit], name: str = "", source: str = "") -> RobotProfile:
+    """A profile of the trusted fits' gains alone (a one-foot recording without a stand
+    one): those joints' other numbers nominal, the latency the fits' median."""
+    trusted = [f for f in fits if f.trusted]
+    if not trusted:
+        raise RecordingError("recording", "no servo stayed linear on one foot: no gain fitted")
+    latency = round(float(np.median([f.latency_ticks for f in trusted]))) * TICK
+    return RobotProfile(
+        name,
+        MappingProxyType({f.joint: replace(nominal(f.joint), kp=f.kp) for f in trusted}),
+        latency,
+        residual=MappingProxyType({f.joint: f.rms for f in trusted}),
+        source=source,
+    )
+
+
+def with_gain_sigma(profile: RobotProfile, fits: Sequence[LoadedFit]) -> RobotProfile:
+    """``profile`` with the trusted one-foot fits' kp sigma in its sigma table."""
+    sigma = {k: dict(v) for k, v in profile.sigma.items()}
+    for f in fits:
+        if f.trusted and f.joint in profile.joints:
+            sigma.setdefault(f.joint, {})["kp"] = f.sigma
+    table = MappingProxyType({k: MappingProxyType(v) for k, v in sigma.items()})
+    return replace(profile, sigma=table)
+
+
 __all__ = [
     "FREE_HEIGHT",
     "FREE_LOAD",
@@ -191,7 +220,9 @@ __all__ = [
     "SMOOTH",
     "LoadedFit",
     "fit_loaded_joint",
+    "gains_profile",
     "identify_loaded",
     "load_torques",
     "one_foot_rows",
+    "with_gain_sigma",
 ]
