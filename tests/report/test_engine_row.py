@@ -20,7 +20,7 @@ from naogait.report.main_job import compare
 from naogait.report.verdict import verdict
 
 
-def test_the_engine_row_beside_a_gait() -> None:
+def test_the_engine_row_beside_a_gait(tmp_path: Path) -> None:
     c = compare(["aldebaran"], trials=0, engine=(straight(0.07), EngineParams(), "engine 0.07"))
     gait, eng = c.rows
     assert eng["run"] == "engine" and eng["gait"] == "engine 0.07" and gait["run"] == "open loop"
@@ -46,6 +46,27 @@ def test_the_engine_row_beside_a_gait() -> None:
     assert walks[1]["duration"] == pytest.approx(eng["duration_s"], abs=0.05)
     assert len(walks[1]["footprints"]) == eng["steps"]
     assert math.isfinite(float(eng["charge_a_s"]))  # type: ignore[arg-type]
+    # the report folder: the engine's card beside the gait's, linked from the summary
+    from naogait.report.main_job import write_comparison
+
+    write_comparison(c, tmp_path / "rep")
+    index = (tmp_path / "rep" / "index.html").read_text()
+    assert 'href="gaits/engine_0.07.html"' in index and 'href="gaits/aldebaran.html"' in index
+    card = (tmp_path / "rep" / "gaits" / "engine_0.07.html").read_text()
+    assert "engine 0.07: engine card" in card and "<img" in card
+    responses = card.split("Commands, and the steps each took", 1)[1].split("</table>", 1)[0]
+    assert responses.count("<tr>") == 1 + 2  # the header, the stand and the walk command
+    assert "held without a step" in responses and "0.070" in responses
+    assert "<code>step_time</code>" in card and "s, one step" in card
+
+
+def test_the_footprints_figure_draws_every_sole() -> None:
+    from naogait.report.engine_page import footprints_figure
+
+    taken = [("left", 0.0, 0.06, 0.0), ("right", 0.1, -0.06, 0.1)]
+    fig = footprints_figure(taken, [("left", 0.0, 0.06, 0.0)])
+    (ax,) = fig.axes  # type: ignore[attr-defined]
+    assert len(ax.patches) == 3 and "2 footprints taken" in ax.get_title()
 
 
 def test_compare_engine_misuse_is_one_line(

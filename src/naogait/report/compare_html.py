@@ -133,12 +133,15 @@ def html_report(
     cards: bool = False,
     extra: Sequence[dict[str, object]] = (),
     nav: str = "",
+    more_cards: Sequence[str] = (),
 ) -> str:
     """The summary page: self-contained, or with ``cards`` a page of the report folder
     (:func:`naogait.report.main_job.write_comparison`) that links each gait's card in
-    ``gaits/`` and shares the 3D viewer's script (:data:`~naogait.report.replay_html.ASSET`).
-    ``extra``: replay data of walks that are not gaits (the engine's), after the gaits';
-    ``nav``: HTML above the title (the robot selector)."""
+    ``gaits/`` (and ``more_cards``: the names of the walks that are not gaits whose pages are
+    there too, the engine card) and shares the 3D viewer's script
+    (:data:`~naogait.report.replay_html.ASSET`). ``extra``: replay data of walks that are not
+    gaits (the engine's), after the gaits'; ``nav``: HTML above the title (the robot
+    selector)."""
     from naogait.model.robot import robot as robot_of
     from naogait.report.replay import replay_data
     from naogait.report.replay_html import ASSET, replay_section, three_version
@@ -147,9 +150,10 @@ def html_report(
     links = ""
     if cards:
         links = (
-            "<p>Gait cards (one page per gait): "
+            "<p>Gait cards (one page per walk): "
             + " · ".join(
-                f'<a href="gaits/{esc(gait_file(g.name))}">{esc(g.name)}</a>' for g in runs
+                f'<a href="gaits/{esc(gait_file(n))}">{esc(n)}</a>'
+                for n in [*(g.name for g in runs), *more_cards]
             )
             + "</p>"
         )

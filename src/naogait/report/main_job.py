@@ -29,6 +29,8 @@ class Comparison:
     robustness: list[RobustnessReport]
     cfg: SimConfig | None = None
     extra_walks: tuple[dict[str, object], ...] = ()
+    #: the pages of the walks that are not gaits (the engine card): (name, HTML)
+    extra_cards: tuple[tuple[str, str], ...] = ()
 
 
 def compare(
@@ -53,11 +55,13 @@ def compare(
             reports.append(rep)
             row |= robustness_columns(rep)
     walks: list[dict[str, object]] = []
+    cards: list[tuple[str, str]] = []
     if engine is not None:
-        row = _engine_row(engine, cfg, threads, trials, pushes, seed, progress, reports, walks)
+        row = _engine_row(engine, cfg, threads, trials, pushes, seed, progress, reports, walks,
+                          cards)  # fmt: skip
         rows.append(row)
     text = " ".join(t for t in (explanation(rows), verdict(rows)) if t)
-    return Comparison(runs, rows, text, reports, cfg, tuple(walks))
+    return Comparison(runs, rows, text, reports, cfg, tuple(walks), tuple(cards))
 
 
 #: The engine's entry in a comparison: its commands, parameters and name.
@@ -74,23 +78,32 @@ def _engine_row(
     progress: Callable[[str], None] | None,
     reports: list[RobustnessReport],
     walks: list[dict[str, object]],
+    cards: list[tuple[str, str]],
 ) -> dict[str, object]:
     """The engine's row (its robustness report appended to ``reports``, its walk's replay
-    to ``walks``)."""
+    to ``walks``, its card to ``cards``)."""
     from naogait.engine.evaluate import engine_robustness
+    from naogait.report.compare_html import conditions
+    from naogait.report.engine_page import engine_page
     from naogait.report.engine_row import engine_row, engine_row_walk
-    from naogait.report.replay import engine_replay_data
+    from naogait.report.replay import engine_replay_data, planned_steps
 
     commands, params, name = engine
     r = engine_row_walk(commands, params, cfg)
     row = engine_row(commands, name, params, cfg, r)
-    walks.append(engine_replay_data(r, name, cfg))
+    data = engine_replay_data(r, name, cfg)
+    walks.append(data)
+    rep = None
     if trials > 0:
         rep = engine_robustness(
             commands, trials, seed, None, params, cfg, threads, pushes, progress, name
         )
         reports.append(rep)
         row |= robustness_columns(rep)
+    walk = r.walk(0, cfg or SimConfig())
+    steps = (walk.footsteps, [s for s, _ in planned_steps(r, float(data["duration"]))])
+    page = engine_page(name, row, walk.response, params, steps, rep, conditions([row], cfg))
+    cards.append((name, page))
     return row
 
 
@@ -124,12 +137,19 @@ def write_comparison(c: Comparison, folder: str | Path, nav: str = "") -> list[P
     written = [
         write_atomic(out / "gaits" / gait_file(g.name), gait_card(c, k, "../index.html"))
         for k, g in enumerate(c.runs)
-    ]
+    ] + [write_atomic(out / "gaits" / gait_file(name), page) for name, page in c.extra_cards]
     return [
         write_atomic(
             out / "index.html",
             html_report(
-                c.runs, c.rows, c.robustness, c.cfg, cards=True, extra=c.extra_walks, nav=nav
+                c.runs,
+                c.rows,
+                c.robustness,
+                c.cfg,
+                cards=True,
+                extra=c.extra_walks,
+                nav=nav,
+                more_cards=[name for name, _ in c.extra_cards],
             ),
         ),
         write_atomic(out / ASSET, replay_asset()),

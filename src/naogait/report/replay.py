@@ -229,7 +229,7 @@ def engine_replay_data(
     ]
     planned = [
         _print(side, np.array([x0 + x, y0 + y, 0.0]), yaw, te)
-        for (side, x, y, yaw), te in _planned_steps(r, float(res.t[-1]))
+        for (side, x, y, yaw), te in planned_steps(r, float(res.t[-1]))
     ]
     out = _walk_data(res, r.sim, fps, cfg, (1.0, 0.0, 0.0, 0.0), taken)
     return {
@@ -245,7 +245,7 @@ def engine_replay_data(
 Step = tuple[tuple[str, float, float, float], float]
 
 
-def _planned_steps(r: EngineRun, duration: float) -> list[Step]:
+def planned_steps(r: EngineRun, duration: float) -> list[Step]:
     """The footsteps the run's commands ask for (:func:`naogait.engine.steps.nominal_step`
     from the start's soles, one every ``step_time`` from the end of the weight shift, the
     command clipped as the engine clips it; none for a walk to a goal pose), over
