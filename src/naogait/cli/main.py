@@ -34,7 +34,11 @@ VERBS: Final = (
     ("gait", "gait_cmd", "sample a gait or plan (preset or TOML file): plot, CSV"),
     ("joints", "joints_cmd", "joint trajectories of a gait (coupled 11-DOF IK)"),
     ("identify", "identify_cmd", "fit the cycloidal gait parameters to joint recordings"),
-    ("sysid", "sysid_cmd", "fit one robot's servo numbers to its stand recording (a profile)"),
+    (
+        "sysid",
+        "sysid_cmd",
+        "fit one robot's servo numbers to its stand and one-foot recordings (a profile)",
+    ),
     ("zmp", "zmp_cmd", "model ZMP, joint torques and ZMP margin of a gait"),
     ("simulate", "simulate_cmd", "simulate a gait in MuJoCo (FSR, ZMP, falls, energy)"),
     (

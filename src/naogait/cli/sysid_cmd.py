@@ -26,8 +26,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--one-foot",
         metavar="CSV",
-        help="a one-foot recording (the same columns and the 8 FSRs): fits the position gains "
-        "the stand cannot show (hip rolls, ankles; docs/sysid.md), held in the stand's fit",
+        help="a one-foot recording (export --excitation one-foot's: every joint's angle, the "
+        "leg commands, the 8 FSRs): fits the position gains the stand cannot show (hip rolls, "
+        "ankles; docs/sysid.md), held in the stand's fit",
     )
     p.add_argument("--joints", default="legs", help="the motors to fit: legs (default) or "
                    "comma-separated NAOqi names")  # fmt: skip
