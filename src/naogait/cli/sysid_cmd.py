@@ -235,8 +235,6 @@ def _info(profile: Any, fits: list[Any], loaded: list[Any]) -> dict[str, Any]:
 
 
 def _print(profile: Any, fits: list[Any], loaded: list[Any]) -> None:
-    import numpy as np
-
     if loaded:
         print("one foot:     kp N m/rad    load N m  ms  RMS deg")
         for f in loaded:
@@ -260,7 +258,7 @@ def _print(profile: Any, fits: list[Any], loaded: list[Any]) -> None:
               f"{cells[4]:>14} {f.latency_ticks * 10:>3} {math.degrees(f.rms):>8.3f}")  # fmt: skip
     worst = max([f.rms for f in fits] or [f.rms for f in loaded if f.trusted] or [0.0])
     print(f"latency {profile.latency * 1000:.0f} ms (median); +- 1 sigma (?: not pinned by "
-          f"the data); worst residual {math.degrees(float(np.max(worst))):.3f} deg")  # fmt: skip
+          f"the data); worst residual {math.degrees(worst):.3f} deg")  # fmt: skip
     if fits and loaded:
         print("kp of " + ", ".join(f.joint for f in loaded if f.trusted) + ": the one-foot fit's")
 

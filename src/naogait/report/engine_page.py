@@ -69,9 +69,10 @@ def footprints_figure(taken: Sequence[Footstep], planned: Sequence[Footstep]) ->
     for (grey outlines), top view [m]."""
     fig = new_figure(8.0, 4.2)
     ax = fig.add_subplot(1, 1, 1)
+    outline = {s: sole(DEFAULT_SOLE).polygon(s) for s in ("left", "right")}
     for steps, filled in ((planned, False), (taken, True)):
         for side, x, y, yaw in steps:
-            poly = sole(DEFAULT_SOLE).polygon("left" if side == "left" else "right")
+            poly = outline["left" if side == "left" else "right"]
             cy, sy = math.cos(yaw), math.sin(yaw)
             pts = np.c_[
                 x + cy * poly[:, 0] - sy * poly[:, 1], y + sy * poly[:, 0] + cy * poly[:, 1]

@@ -125,8 +125,9 @@ def fit_joint(
     tries = [first]
     if "kp" in held:  # the gain known (a one-foot fit): the others' valleys have minima
         at = replace(nom, kp=first.kp)
-        tries += [at] * (at != first) + [replace(at, torque_limit=f * at.torque_limit)
-                                        for f in RESTARTS]  # fmt: skip
+        if at != first:
+            tries.append(at)
+        tries += [replace(at, torque_limit=f * at.torque_limit) for f in RESTARTS]
     fits = [solve(parameters(joint, nom, s, held), fn, iters) for s in tries]
     best, res = min(fits, key=lambda fit: cost(fn, fit[0]))
     residuals, preds, _ = fn(best.as_vector(), best, return_pred_all=True)

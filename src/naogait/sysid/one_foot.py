@@ -4,10 +4,10 @@ floor, moves its centre of mass slowly about over the support sole, lowers the f
 back; then the same on the other foot.
 
 Every leg servo then carries a gravity load that changes slowly and widely: the support leg's
-the whole body above each joint (its hip roll about 2 N m, its knee about 2.6), the free
-leg's its own weight, so each servo's sag ``tau / kp`` sweeps several encoder counts —
-where on a stand the hip rolls and ankles sag under a tenth of one ("Where a servo's kp
-shows"). The motion is quasi-static: the CoM's acceleration is at most
+the whole body above each joint (at most 2.64 N m at its hip roll, 2.03 at its ankle pitch,
+1.5 at its knee), the free leg's its own weight, so each servo's sag ``tau / kp`` sweeps
+several encoder counts — where on a stand the hip rolls and ankles sag under a tenth of one
+("Where a servo's kp shows"). The motion is quasi-static: the CoM's acceleration is at most
 ``(2 pi f)^2 a`` = 0.01 m/s^2 (0.1 % of g), its ZMP within 0.3 mm of its ground projection.
 
 The postures: the torso upright :data:`RAISE` above the stand posture's height, the CoM
@@ -32,8 +32,8 @@ from naogait.kinematics.coupled_ik import legs_to_q, solve_coupled
 from naogait.model import constants as c
 from naogait.model import fk
 from naogait.model.posture import posture
+from naogait.sysid.excitation import TICK
 
-TICK: Final = 0.01
 #: The posture the robot starts and ends in, on both feet.
 STAND_POSTURE: Final = "walk_init"
 #: Phases [s]: the hold on both feet, the weight shift, the foot's lift (and lowering), the

@@ -5,7 +5,7 @@ V5's encoder quantisation, sensor noise and a command-to-encoder latency."""
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any, Final
+from typing import TYPE_CHECKING, Final
 
 import mujoco
 import numpy as np
@@ -15,6 +15,9 @@ from naogait.model import constants as c
 from naogait.model.actuation import ServoParams
 from naogait.model.profile import JointServo
 from naogait.sysid.stand import delayed, initial_qpos, resample, stand_controls, stand_spec
+
+if TYPE_CHECKING:
+    from naogait.sim.motion import Sensors
 
 #: The V5's joint encoders: 12-bit magnetic rotary encoders, 2 pi / 4096 [rad] a count.
 QUANTUM: Final = 2 * np.pi / 4096
@@ -64,7 +67,7 @@ def encoders(q: np.ndarray, noise: float, quantum: float, seed: int) -> np.ndarr
 
 def simulate_one_foot(
     t: np.ndarray, q_cmd: np.ndarray, servo: ServoParams | None = None, latency_ticks: int = 1
-) -> Any:
+) -> Sensors:
     """What a robot on the floor with ``servo``'s numbers reads, exactly, at each 10-ms tick
     ``t`` [s] told ``q_cmd`` (N, 24) [rad] (:class:`~naogait.sim.motion.Sensors`: its angles
     [rad], FSRs [N], inertial angles [rad] ...): naogait's simulation (the measured sole, the
