@@ -4,7 +4,7 @@ quantisation, 20-ms latency) and the weak-knee robustness drop.
 
 Usage: .venv/bin/python tools/measure_sysid.py [roundtrip] [roundtrip_armature] [knees]
 [one_foot] [combined] (all by default; on this project's 2-core machine each stand round trip
-takes ~6-8 min, the knees ~1 min, one_foot ~1 min: four made-up robots' one-foot
+takes ~8-11 min, the knees ~1 min, one_foot ~1 min: four made-up robots' one-foot
 recordings; combined: the one-foot gains held in the stand round trip). Prints
 ``key = value`` lines.
 """

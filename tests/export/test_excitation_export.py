@@ -3,7 +3,7 @@ with the robot on a stand (the recording it writes is the one ``naogait sysid`` 
 fits), and its refusals. The fake's stand is the identification's own model (the torso fixed,
 tests/export/fake_stand.py) with the nominal servos: the script's recording, fitted, finds the
 fake's latency (none) and fits the recording to 0.5 mrad (the encoders exact) — but its knee
-kp comes out 2.1 times the truth (530 for 250 N m/rad; 750, the bound, with kd = 0): the
+kp comes out 2.2 times the truth (554 for 250 N m/rad; 750, the bound, with kd = 0): the
 hanging knee's kp barely shows in the encoder, and the 0.1-mrad difference between the
 DCM's path through the script's keyframes and the fit's linear interpolation of the recorded
 commands moves it (docs/sysid.md, "What the fake stand shows"). The test holds the numbers to
@@ -80,6 +80,7 @@ def test_sysid_fits_the_scripts_recording(
     nom = nominal("LKneePitch")
     assert 0.2 * nom.kp <= fit["kp"] <= 3.0 * nom.kp and fit["latency_ticks"] == 0
     assert fit["residual_rad"] < 0.001  # measured 0.89 mrad (the whole segment's RMS)
+    assert fit["torque_limit_reached"] is True  # the knee's ramps saturate it
     from naogait.model.profile import load_profile
 
     assert load_profile(profile).joints["LKneePitch"].kp == pytest.approx(fit["kp"], rel=1e-12)

@@ -8,7 +8,10 @@ run stops at 2.08 mrad: a local minimum); kp, damping and the
 torque limit within 8 % for the motors that swing a heavy part of the leg (hip yaw-pitch,
 hip pitch, knees: measured at most 5.3 %; the noise draw moves their kp by up to 7 %), within
 10 % for one knee on its own (measured 7.9 %); the hip rolls and the ankles are not
-held to their numbers (measured 12-18 % and 17-106 % off: docs/sysid.md); the armature held
+held to their numbers (a hanging foot barely loads them: which of them comes back depends on
+the noise draw; in the table's run the left ankle pitch is +69-83 % off, the right hip
+roll's kp +16 %: docs/sysid.md), but a limit the ramps never reach is reported so (the left
+ankle roll of robot 1: no-load speed 4.9 rad/s, over the joint's 4.16); the armature held
 at the motor's value (the truth's too: it is the motor's, not the robot's wear); friction
 within 3 sigma of its own reported uncertainty."""
 
@@ -21,6 +24,7 @@ import numpy as np
 import pytest
 
 from naogait.cli.main import main
+from naogait.model import constants as c
 from naogait.model.actuation import ServoParams
 from naogait.model.profile import JointServo
 from naogait.sysid.excitation import excitation
@@ -29,6 +33,8 @@ from naogait.sysid.stand import LEG_MOTORS
 from naogait.sysid.synth import perturbed, synthesize
 
 WELL = ("kp", "damping", "torque_limit")
+#: Each leg motor's rated speed [rad/s].
+MAX_SPEED = {j: float(c.MAX_VELOCITY[c.JOINT_INDEX[j]]) for j in LEG_MOTORS}
 
 
 def _check(fit: JointFit, true: JointServo, tol: float = 0.05) -> None:
@@ -65,6 +71,11 @@ def test_every_leg_motor_comes_back_with_its_latency(leg: str) -> None:
         assert f.latency_ticks == 2 and f.rms < (0.0015 if f.joint in heavy else 0.0025), f.joint
         if f.joint in heavy:
             _check(f, true[f.joint], tol=0.08)
+        # the ramps reach the limit of every servo whose no-load speed is below theirs
+        below = true[f.joint].torque_limit / true[f.joint].damping < 0.8 * MAX_SPEED[f.joint]
+        assert f.limit_reached or not below, f.joint
+    if leg == "left":  # its no-load speed is 4.9 rad/s: no ramp of 3.3 rad/s saturates it
+        assert not {f.joint: f for f in fits}["LAnkleRoll"].limit_reached
 
 
 def _csv(tmp_path: Path) -> Path:
@@ -117,22 +128,36 @@ def test_bad_recordings_are_refused_with_one_line(
         assert capsys.readouterr().err.count("\n") == 1
 
 
-@pytest.mark.slow
-def test_a_held_gain_lets_the_ankle_pitchs_limit_come_back() -> None:
-    """With the gain known (the one-foot fit's), an ankle pitch whose ramps saturate: from
-    the nominal limit the fit stops at +20 % (1.30 mrad), the restart at 0.8 of it finds the
-    truth (measured damping +1.9 %, torque limit +3.1 %, 1.07 mrad); held to 5 %."""
-    from dataclasses import replace
+@pytest.mark.parametrize("offset", [0.0, 46.02])
+def test_a_segment_late_in_a_recording_replays_its_truth_exactly(offset: float) -> None:
+    """The truth's replay of its own noise-free recording is exact (1e-10 of residual sum:
+    measured 4e-12) wherever the segment lies: its rows go to sysid on the 10-ms grid from 0
+    (``t - t[0]`` at 46.02 s moved samples by a tick: 4.8e-4, the truth missing by 1.2 mrad
+    RMS, docs/sysid.md "The segment's clock")."""
+    from naogait.sysid.fit import nominal, problem
+    from naogait.sysid.problem import cost, parameters
 
+    true = perturbed(("LHipRoll",), 1)
+    t, q = excitation(["LHipRoll"])
+    servo = ServoParams(joints=MappingProxyType(true))
+    meas = synthesize(t, q, servo, latency_ticks=2, noise=0.0, quantum=0.0)
+    fn = problem("LHipRoll", t + offset, q, meas, servo).residual_fn(2)
+    assert cost(fn, parameters("LHipRoll", nominal("LHipRoll"), true["LHipRoll"])) < 1e-10
+
+
+def test_a_limit_never_reached_is_printed_so(capsys: pytest.CaptureFixture[str]) -> None:
+    """The table says which joints' limits the recording never reached (one line) and marks
+    the number unpinned."""
+    from naogait.cli.sysid_cmd import _print
+    from naogait.model.profile import RobotProfile
     from naogait.sysid.fit import nominal
 
-    true = perturbed(LEG_MOTORS, 1)["LAnklePitch"]
-    t, q = excitation(["LAnklePitch"])
-    servo = ServoParams(joints=MappingProxyType({"LAnklePitch": true}))
-    meas = synthesize(t, q, servo, latency_ticks=2, seed=1)
-    start = replace(nominal("LAnklePitch"), kp=true.kp)
-    f = fit_joint("LAnklePitch", t, q, meas, ticks=2, start=start, held=("armature", "kp"))
-    assert f.servo.kp == true.kp and "kp" not in f.sigma
-    for k in ("damping", "torque_limit"):
-        assert abs(getattr(f.servo, k) / getattr(true, k) - 1) < 0.05, k
-    assert f.rms < 0.0012
+    nom = nominal("LAnkleRoll")
+    z = np.zeros(3)
+    fit = JointFit("LAnkleRoll", nom, {"kp": 1.0, "damping": 0.01}, 2, 0.0011, z, z, z, False)
+    sigma = MappingProxyType({"LAnkleRoll": MappingProxyType(fit.sigma)})
+    profile = RobotProfile("r", MappingProxyType({"LAnkleRoll": nom}), 0.02, sigma)
+    _print(profile, [fit], [])
+    out = capsys.readouterr().out
+    assert f"{nom.torque_limit:.2f}+-?" in out
+    assert "torque limit of LAnkleRoll: never reached by the recording" in out

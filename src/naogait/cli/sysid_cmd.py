@@ -220,6 +220,7 @@ def _info(profile: Any, fits: list[Any], loaded: list[Any]) -> dict[str, Any]:
                 "sigma": dict(profile.sigma.get(j, {})),
                 "latency_ticks": stand[j].latency_ticks if j in stand else None,
                 "residual_rad": stand[j].rms if j in stand else profile.residual.get(j),
+                "torque_limit_reached": stand[j].limit_reached if j in stand else None,
             }
             for j, s in profile.joints.items()
         },
@@ -259,6 +260,10 @@ def _print(profile: Any, fits: list[Any], loaded: list[Any]) -> None:
     worst = max([f.rms for f in fits] or [f.rms for f in loaded if f.trusted] or [0.0])
     print(f"latency {profile.latency * 1000:.0f} ms (median); +- 1 sigma (?: not pinned by "
           f"the data); worst residual {math.degrees(worst):.3f} deg")  # fmt: skip
+    unreached = [f.joint for f in fits if not f.limit_reached]
+    if unreached:
+        print("torque limit of " + ", ".join(unreached) + ": never reached by the recording "
+              "(the nominal kept)")  # fmt: skip
     if fits and loaded:
         print("kp of " + ", ".join(f.joint for f in loaded if f.trusted) + ": the one-foot fit's")
 

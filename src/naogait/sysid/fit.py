@@ -41,23 +41,15 @@ from naogait.sysid.problem import (
     toolbox,
 )
 from naogait.sysid.stand import LEG_MOTORS, resample
+from naogait.sysid.starts import SCAN_ITERS, fit_from_starts
 
 #: The latencies tried, in ticks.
 MAX_LATENCY_TICKS: Final = 5
-#: The latency search: per delay a fit of this many iterations, armature and friction held
-#: (the numbers the data pin least would otherwise wander to a bound and pick the delay).
-SCAN_ITERS: Final = 6
 SCAN_FROZEN: Final = ("armature", "frictionloss")
 #: The numbers held at nominal by default: the armature is the motor's rotor inertia times
 #: its gear ratio squared — the motor's and gearbox's, not the robot's wear — and on a stand
 #: it carries the scale a hanging foot cannot show (docs/sysid.md, "What is identified").
 HELD: Final = ("armature",)
-#: With the gain held, the full fit is also started from the nominal numbers (with that gain)
-#: and from them with these torque limits (factors of the nominal), the best kept: a
-#: saturating ramp makes the limit's valley non-convex (an ankle pitch started at the nominal
-#: limit stops at +20 % with 1.30 mrad of residual, at 0.8 of it reaches the truth, +3 %,
-#: 1.07 mrad: docs/sysid.md).
-RESTARTS: Final = (0.8,)
 #: The second pass's iterations.
 REFIT_ITERS: Final = 30
 
@@ -67,7 +59,9 @@ class JointFit:
     """One joint's fit: the numbers, their 1-sigma (absent: not pinned by the data), the
     latency [ticks], the residual (RMS
     of measured minus simulated angle [rad]) and the segment's times, measured and
-    simulated angles (for the figure)."""
+    simulated angles (for the figure); ``limit_reached``: False if the recording never
+    saturated the servo (its torque limit then the nominal one, unpinned:
+    :mod:`naogait.sysid.starts`)."""
 
     joint: str
     servo: JointServo
@@ -77,6 +71,7 @@ class JointFit:
     t: np.ndarray
     measured: np.ndarray
     simulated: np.ndarray
+    limit_reached: bool = True
 
 
 def segment(t: np.ndarray, q_cmd: np.ndarray, joint: str) -> slice:
@@ -90,6 +85,19 @@ def segment(t: np.ndarray, q_cmd: np.ndarray, joint: str) -> slice:
     return slice(max(a - 1, 0), min(b + 1, len(t)))
 
 
+def problem(
+    joint: str, t: np.ndarray, q_cmd: np.ndarray, q_meas: np.ndarray, servo: ServoParams | None
+) -> Problem:
+    """``joint``'s identification problem: the rows where it moves (:func:`segment`), their
+    times on the exact 10-ms grid from 0 — ``t - t[0]`` carries the rounding of ``t[0]``
+    (92.35 - 92.34 = 0.010000000000005), which moves samples of sysid's time series by a
+    tick: the truth's own replay then misses by 1.2 mrad RMS (docs/sysid.md, "The segment's
+    clock")."""
+    rows = segment(t, q_cmd, joint)
+    grid = np.round((t[rows] - t[rows][0]) / TICK) * TICK
+    return Problem(joint, grid, q_cmd[rows], q_meas[rows], servo)
+
+
 def fit_joint(
     joint: str,
     t: np.ndarray,
@@ -100,18 +108,22 @@ def fit_joint(
     start: JointServo | None = None,
     ticks: int | None = None,
     held: tuple[str, ...] = HELD,
+    scan_limit: bool = True,
+    test_limit: bool = True,
 ) -> JointFit:
     """Fit ``joint``'s numbers to the rows of a recording (times ``t`` [s], commanded and
     measured angles (N, 24) [rad]) where it moves, the other joints' servos ``servo``'s
     (module docstring); from ``start`` (default the nominal numbers), at the latency
-    ``ticks`` (default: searched), the ``held`` numbers kept at ``start``'s (no sigma)."""
+    ``ticks`` (default: searched), the ``held`` numbers kept at ``start``'s (no sigma);
+    ``scan_limit``: also from the best of the limit's starts, ``test_limit``: whether the
+    recording shows the limit (:func:`naogait.sysid.starts.fit_from_starts`; both only while
+    the limit is fitted)."""
     sysid = toolbox()
 
-    rows = segment(t, q_cmd, joint)
     if start is not None:  # the held numbers are the spec's (sysid applies no frozen one)
         base = servo or ServoParams()
         servo = replace(base, joints=MappingProxyType({**base.joints, joint: start}))
-    prob = Problem(joint, t[rows] - t[rows][0], q_cmd[rows], q_meas[rows], servo)
+    prob = problem(joint, t, q_cmd, q_meas, servo)
     nom = nominal(joint)
     if ticks is None:  # a short fit of the well-identified numbers at each latency
         costs = []
@@ -120,16 +132,9 @@ def fit_joint(
             p, _ = solve(parameters(joint, nom, start, (*SCAN_FROZEN, *held)), fn, SCAN_ITERS)
             costs.append((cost(fn, p), k))
         ticks = min(costs)[1]
-    fn = prob.residual_fn(ticks)
-    first = start or nom
-    tries = [first]
-    if "kp" in held:  # the gain known (a one-foot fit): the others' valleys have minima
-        at = replace(nom, kp=first.kp)
-        if at != first:
-            tries.append(at)
-        tries += [replace(at, torque_limit=f * at.torque_limit) for f in RESTARTS]
-    fits = [solve(parameters(joint, nom, s, held), fn, iters) for s in tries]
-    best, res = min(fits, key=lambda fit: cost(fn, fit[0]))
+    scan, test = (scan_limit, test_limit) if "torque_limit" not in held else (False, False)
+    fn, best, res, shown = fit_from_starts(prob, ticks, nom, start or nom, held, iters, scan, test)
+    own = held if shown else (*held, "torque_limit")
     residuals, preds, _ = fn(best.as_vector(), best, return_pred_all=True)
     _, half = sysid.calculate_intervals(residuals, res.jac)
     values = {k: float(best[k].value[0]) for k in NUMBERS}
@@ -139,9 +144,10 @@ def fit_joint(
     rms = float(np.sqrt(np.mean((measured - sim) ** 2)))
     # 1 sigma from sysid's 95 % half-widths; a number the data cannot pin (its interval
     # infinite, e.g. at a bound) has none
-    free = [k for k in NUMBERS if k not in held]
+    free = [k for k in NUMBERS if k not in own]
     sigma = {k: float(h) / 1.96 for k, h in zip(free, half, strict=True) if np.isfinite(h)}
-    return JointFit(joint, JointServo(**values), sigma, ticks, rms, sim_t, measured, sim)
+    servo_fit = JointServo(**values)
+    return JointFit(joint, servo_fit, sigma, ticks, rms, sim_t, measured, sim, shown)
 
 
 def identify(
@@ -169,7 +175,7 @@ def identify(
         start, own = None, held
         if j in gains:
             start, own = replace(nominal(j), kp=gains[j]), (*held, "kp")
-        first[j] = fit_joint(j, t, q_cmd, q_meas, start=start, held=own)
+        first[j] = fit_joint(j, t, q_cmd, q_meas, start=start, held=own, test_limit=False)
     fits = []
     for j in joints:
         if progress:
@@ -180,7 +186,18 @@ def identify(
         f0 = first[j]
         own = (*held, "kp") if j in gains else held
         fits.append(
-            fit_joint(j, t, q_cmd, q_meas, others, REFIT_ITERS, f0.servo, f0.latency_ticks, own)
+            fit_joint(
+                j,
+                t,
+                q_cmd,
+                q_meas,
+                others,
+                REFIT_ITERS,
+                f0.servo,
+                f0.latency_ticks,
+                own,
+                scan_limit=False,
+            )
         )
     latency = float(np.median([f.latency_ticks for f in fits])) * TICK
     profile = RobotProfile(
@@ -210,7 +227,6 @@ __all__ = [
     "HELD",
     "MAX_LATENCY_TICKS",
     "NUMBERS",
-    "RESTARTS",
     "TICK",
     "JointFit",
     "fit_joint",

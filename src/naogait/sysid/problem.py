@@ -9,6 +9,7 @@ import contextlib
 import io
 import logging
 from collections.abc import Callable
+from dataclasses import replace
 from types import MappingProxyType
 from typing import Any, Final
 
@@ -117,6 +118,13 @@ class Problem:
                  servo: ServoParams | None) -> None:  # fmt: skip
         self.joint, self.t, self.q_cmd, self.q_meas = joint, t, q_cmd, q_meas
         self.servo = servo
+
+    def with_servo(self, servo: JointServo) -> Problem:
+        """The same problem with the joint's numbers ``servo`` in the model (held numbers are
+        the model's: sysid applies no frozen one)."""
+        base = self.servo or ServoParams()
+        joints = MappingProxyType({**base.joints, self.joint: servo})
+        return Problem(self.joint, self.t, self.q_cmd, self.q_meas, replace(base, joints=joints))
 
     def residual_fn(self, ticks: int) -> Any:
         sysid = toolbox()
