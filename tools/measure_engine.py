@@ -2,9 +2,11 @@
 push limits, and the command sequence of issue 29.
 
 Usage: .venv/bin/python tools/measure_engine.py [speeds] [trials] [pushes] [sequence]
-       [sequence_pushes] [widths]
-(all but ``widths`` by default; on this project's 2-core machine 5 min 18 s in all: the trials
-and pushes over two worker processes; ``widths``, the stance-width comparison, about 30 min).
+       [sequence_pushes] [widths] [compare]
+(all but ``widths`` and ``compare`` by default; on this project's 2-core machine 5 min 18 s
+in all: the trials and pushes over two worker processes; ``widths``, the stance-width
+comparison, about 30 min; ``compare``, the measured state compared with the pattern of as
+long ago, about 25 min).
 Prints ``key = value`` lines, the figures of docs/engine.md "Measured" and "The stance
 width".
 """
@@ -61,9 +63,14 @@ TRIALS = {
 }
 
 
-def trials(params: EngineParams | None = None, prefix: str = "engine.trials") -> dict[str, float]:
+def trials(
+    params: EngineParams | None = None,
+    prefix: str = "engine.trials",
+    names: tuple[str, ...] = tuple(TRIALS),
+) -> dict[str, float]:
     out: dict[str, float] = {}
-    for name, v in TRIALS.items():
+    for name in names:
+        v = TRIALS[name]
         r = engine_trials(straight(*v), 10.0, 200, 0, params=params, threads=2)
         out[f"{prefix}.{name}.survival_pct"] = 100 * r.survival_rate
         out[f"{prefix}.{name}.ci_lo_pct"] = 100 * r.ci95[0]
@@ -93,7 +100,9 @@ def pushes() -> dict[str, float]:
     return out
 
 
-def sequence() -> dict[str, float]:
+def sequence(
+    params: EngineParams | None = None, prefix: str = "engine.sequence"
+) -> dict[str, float]:
     """The command sequence: fell, steps, per command the velocity of its last second in the
     body frame (vx, vy [m/s], turn [deg/s]) and the steps it took to be walked
     (:mod:`naogait.engine.response`), the servos held at their torque limit longer than the
@@ -105,28 +114,28 @@ def sequence() -> dict[str, float]:
     from naogait.spatial import quat_to_matrix, yaw
 
     cfg = SimConfig()
-    r = run_engine(SEQUENCE, 20.0, cfg=cfg, record=True)
+    r = run_engine(SEQUENCE, 20.0, params, cfg=cfg, record=True)
     (w,) = [r.walk(0, cfg)]
     s = r.run.sensors[0, r.run.n_settle :]
     pos, h = r.sim.sensor(s, "torso_pos"), yaw(quat_to_matrix(r.sim.sensor(s, "torso_quat")))
     out = {
-        "engine.sequence.fell": float(w.fell),
-        "engine.sequence.t_fall_s": float(w.t_fall),
-        "engine.sequence.steps": float(len(w.footsteps)),
-        "engine.sequence.saturated_servos": float(len(saturation(r, cfg))),
+        f"{prefix}.fell": float(w.fell),
+        f"{prefix}.t_fall_s": float(w.t_fall),
+        f"{prefix}.steps": float(len(w.footsteps)),
+        f"{prefix}.saturated_servos": float(len(saturation(r, cfg))),
     }
     ends = [t for t, *_ in SEQUENCE[1:]] + [20.0]
     for k, (_t, vx, vy, turn) in enumerate(SEQUENCE):
         a, b = (round(t / cfg.timestep) for t in (ends[k] - 1.0, ends[k]))
         b = min(b, len(pos) - 1)
         v = stride_velocity(a, b, pos[:, :2], h, cfg.timestep)
-        out[f"engine.sequence.{k}.vx"] = v[0]
-        out[f"engine.sequence.{k}.vy"] = v[1]
-        out[f"engine.sequence.{k}.turn_deg"] = math.degrees(v[2])
-        out[f"engine.sequence.{k}.steps_to_reach"] = float(w.response[k].steps)
-        out[f"engine.sequence.{k}.commanded_vx"] = vx
-        out[f"engine.sequence.{k}.commanded_vy"] = vy
-        out[f"engine.sequence.{k}.commanded_turn_deg"] = math.degrees(turn)
+        out[f"{prefix}.{k}.vx"] = v[0]
+        out[f"{prefix}.{k}.vy"] = v[1]
+        out[f"{prefix}.{k}.turn_deg"] = math.degrees(v[2])
+        out[f"{prefix}.{k}.steps_to_reach"] = float(w.response[k].steps)
+        out[f"{prefix}.{k}.commanded_vx"] = vx
+        out[f"{prefix}.{k}.commanded_vy"] = vy
+        out[f"{prefix}.{k}.commanded_turn_deg"] = math.degrees(turn)
     return out
 
 
@@ -190,6 +199,23 @@ def widths() -> dict[str, float]:
     return out
 
 
+#: The measured state compared with the pattern of ``compare_delay`` ago, at these
+#: (compare_delay [s], feedback) (docs/engine.md, "Feedback"; about 4 min a row here).
+COMPARE = ((0.02, 0.03), (0.02, 0.05), (0.02, 0.07), (0.02, 0.1), (0.02, 0.2), (0.01, 0.1))
+
+
+def compare() -> dict[str, float]:
+    """Per :data:`COMPARE` row: the command sequence's steps to reach each command and the
+    perturbed trials of forward 0.25 m/s, sideways 0.12 m/s and turning 45 deg/s."""
+    out: dict[str, float] = {}
+    for delay, k in COMPARE:
+        p = dataclasses.replace(EngineParams(), compare_delay=delay, feedback=k)
+        tag = f"engine.compare.{delay:g}.{k:g}"
+        out |= sequence(p, f"{tag}.sequence")
+        out |= trials(p, f"{tag}.trials", ("forward_0.25", "sideways_0.12", "turn_45"))
+    return out
+
+
 GROUPS = {
     "speeds": speeds,
     "trials": trials,
@@ -197,9 +223,10 @@ GROUPS = {
     "sequence": sequence,
     "sequence_pushes": sequence_pushes,
     "widths": widths,
+    "compare": compare,
 }
 
 if __name__ == "__main__":
-    for name in sys.argv[1:] or [g for g in GROUPS if g != "widths"]:
+    for name in sys.argv[1:] or [g for g in GROUPS if g not in ("widths", "compare")]:
         for k, v in GROUPS[name]().items():
             print(f"{k} = {v:.6g}", flush=True)

@@ -151,6 +151,8 @@ def test_parameters_are_checked() -> None:
         EngineParams(step_time=2.0)
     with pytest.raises(ParameterError, match="latency"):
         EngineParams(latency=0.015)
+    with pytest.raises(ParameterError, match="compare_delay"):
+        EngineParams(compare_delay=0.025)
     with pytest.raises(ParameterError, match="unknown key"):
         engine_params_from_dict({"step_tim": 0.3})
 
@@ -251,3 +253,24 @@ def test_dcm_tracking_leaves_the_zmp_on_the_centroid_on_the_nominal_path() -> No
     e._track()
     _, ey = steps.rot(-pose[2], e.zmp[0] - z0[0], e.zmp[1] - z0[1])
     assert abs(ey + core.ZMP_REACH[1]) < 1e-9
+
+
+def test_a_delayed_comparison_does_not_pull_a_pattern_its_measurement_lags() -> None:
+    """Measured exactly as the pattern was 20 ms ago (the sensing latency), an engine whose
+    ``compare_delay`` is 20 ms walks as if it measured nothing (1e-12 m: the same arithmetic);
+    one comparing with the current pattern is dragged back by the lag (measured: its CoM
+    ends 3.3 cm behind after 4 s at 0.2 m/s; held to 5 mm)."""
+
+    def walk(delay: float, fed: bool) -> core.WalkEngine:
+        e = _engine(compare_delay=delay)
+        e.command(0.2, 0.0, 0.0)
+        past = [[e.c[0], e.c[1], e.v[0], e.v[1]]] * 3
+        for _ in range(400):
+            e.tick(past[-3] + [100.0, 100.0, 0.0] if fed else None)
+            past.append([e.c[0], e.c[1], e.v[0], e.v[1]])
+        return e
+
+    free, delayed, current = walk(0.0, False), walk(0.02, True), walk(0.0, True)
+    pairs = zip(free.c + free.v, delayed.c + delayed.v, strict=True)
+    assert max(abs(a - b) for a, b in pairs) < 1e-12
+    assert free.c[0] - current.c[0] > 0.005

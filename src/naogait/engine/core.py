@@ -93,6 +93,7 @@ class WalkEngine:
         if self.dt != CYCLE:
             self.rates = [1.0 - (1.0 - r) ** (self.dt / CYCLE) for r in self.rates]
         self.lim = dict(limits)
+        self.lag = int(round(self.p.get("compare_delay", 0.0) / self.dt))
         self.centroid = (float(centroid[0]), float(centroid[1]))
         self.com_offset = tuple(float(v) for v in com_offset)
         z_com = self.p["torso_height"] + self.com_offset[2]
@@ -129,6 +130,7 @@ class WalkEngine:
         self.target = (mid[0], mid[1])
         self.bias = [0.0, 0.0, 0.0, 0.0]
         self.measured = False
+        self.hist = []  # type: list[tuple[list[float], list[float]]] # the pattern's (c, v)
         self.speed_fix = [0.0, 0.0]
         self.caught = False
         self._step_key = None  # type: tuple[object, ...] | None
@@ -267,11 +269,15 @@ class WalkEngine:
             if not self.measured:
                 self.measured = True
                 self.bias = [meas[0] - self.c[0], meas[1] - self.c[1], 0.0, 0.0]
+            # compared with the pattern of ``compare_delay`` ago (0: the current one)
+            self.hist.append((list(self.c), list(self.v)))
+            del self.hist[: -(self.lag + 1)]
+            rc, rv = self.hist[0]
             for i in range(2):
-                self.bias[i] += beta * (meas[i] - self.c[i] - self.bias[i])
-                self.bias[2 + i] += beta * (meas[2 + i] - self.v[i] - self.bias[2 + i])
-                self.c[i] += k * (meas[i] - self.bias[i] - self.c[i])
-                self.v[i] += k * (meas[2 + i] - self.bias[2 + i] - self.v[i])
+                self.bias[i] += beta * (meas[i] - rc[i] - self.bias[i])
+                self.bias[2 + i] += beta * (meas[2 + i] - rv[i] - self.bias[2 + i])
+                self.c[i] += k * (meas[i] - self.bias[i] - rc[i])
+                self.v[i] += k * (meas[2 + i] - self.bias[2 + i] - rv[i])
         if self.goal is not None:
             self._goal_command()
         moving = abs(self.cmd[0]) + abs(self.cmd[1]) + abs(self.cmd[2]) > 1e-6

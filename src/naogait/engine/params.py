@@ -29,6 +29,12 @@ RANGES: Final = {
     "max_turn": (0.0, 2.0, "rad/s, the fastest turn command"),
     "feedback": (0.0, 1.0, "the share of the measured CoM state taken into the pattern per tick"),
     "latency": (0.0, 0.1, "s, sensing-to-actuation delay the engine models (a 10-ms multiple)"),
+    "compare_delay": (
+        0.0,
+        0.1,
+        "s, the measured state is compared with the pattern of this long ago (0: the "
+        "current pattern; a 10-ms multiple; docs/engine.md, 'Feedback')",
+    ),
     "contact_load": (0.5, 30.0, "N, a swing foot carrying this much has landed"),
     "max_late": (0.0, 0.2, "s, how long a swing foot may be late before the exchange is forced"),
     "min_step_time": (0.1, 0.5, "s, the shortest a catching step may be"),
@@ -58,6 +64,7 @@ class EngineParams:
     max_turn: float = 1.0
     feedback: float = 0.1
     latency: float = 0.02
+    compare_delay: float = 0.0
     contact_load: float = 3.0
     max_late: float = 0.08
     min_step_time: float = 0.16
@@ -74,9 +81,10 @@ class EngineParams:
                 raise ParameterError(f.name, v, f"must be a number ({what})")
             if not lo <= v <= hi:
                 raise ParameterError(f.name, v, f"must be in [{lo}, {hi}] ({what})")
-        ticks = self.latency / 0.01
-        if abs(ticks - round(ticks)) > 1e-9:
-            raise ParameterError("latency", self.latency, "must be a multiple of the 10-ms cycle")
+        for name in ("latency", "compare_delay"):
+            v = getattr(self, name)
+            if abs(v / 0.01 - round(v / 0.01)) > 1e-9:
+                raise ParameterError(name, v, "must be a multiple of the 10-ms cycle")
         if self.min_step_time > self.step_time:
             raise ParameterError("min_step_time", self.min_step_time, "must not exceed step_time")
 
