@@ -49,7 +49,8 @@ def test_a_knee_comes_back_at_a_known_latency() -> None:
     true = perturbed(("LKneePitch",), 3)
     t, q = excitation(["LKneePitch"])
     meas = synthesize(t, q, ServoParams(joints=MappingProxyType(true)), latency_ticks=2, seed=3)
-    f = fit_joint("LKneePitch", t, q, meas, ticks=2)
+    # the limit's extra starts (tests/sysid/test_starts.py) off: 5 s of this suite's 2 min
+    f = fit_joint("LKneePitch", t, q, meas, ticks=2, scan_limit=False)
     _check(f, true["LKneePitch"], tol=0.10)
     assert f.rms < 0.0015  # the encoders' noise and quantisation: 1.1 mrad
 
