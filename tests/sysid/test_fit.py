@@ -60,7 +60,7 @@ def test_a_knee_comes_back_at_a_known_latency() -> None:
 def test_every_leg_motor_comes_back_with_its_latency(leg: str) -> None:
     """Each leg's excitation (the legs hang apart: one leg's motion barely moves the other;
     the shared HipYawPitch with the left), every leg motor perturbed, identified in two
-    passes (the two legs in parallel: each ~3 min on this machine)."""
+    passes (the two legs in parallel: 3-5 min each on this machine)."""
     true = perturbed(LEG_MOTORS, 1)
     joints = tuple(j for j in LEG_MOTORS if j.startswith(leg[0].upper()))
     t, q = excitation(joints)
