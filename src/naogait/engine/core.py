@@ -269,10 +269,12 @@ class WalkEngine:
             if not self.measured:
                 self.measured = True
                 self.bias = [meas[0] - self.c[0], meas[1] - self.c[1], 0.0, 0.0]
-            # compared with the pattern of ``compare_delay`` ago (0: the current one)
-            self.hist.append((list(self.c), list(self.v)))
-            del self.hist[: -(self.lag + 1)]
-            rc, rv = self.hist[0]
+            # compared with the pattern of ``compare_delay`` ago (0: the current one, no copy)
+            rc, rv = self.c, self.v
+            if self.lag:
+                self.hist.append((list(self.c), list(self.v)))
+                del self.hist[: -(self.lag + 1)]
+                rc, rv = self.hist[0]
             for i in range(2):
                 self.bias[i] += beta * (meas[i] - rc[i] - self.bias[i])
                 self.bias[2 + i] += beta * (meas[2 + i] - rv[i] - self.bias[2 + i])

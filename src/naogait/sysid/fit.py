@@ -41,7 +41,7 @@ from naogait.sysid.problem import (
     toolbox,
 )
 from naogait.sysid.stand import LEG_MOTORS, resample
-from naogait.sysid.starts import SCAN_ITERS, fit_from_starts
+from naogait.sysid.starts import SCAN_ITERS, fit_from_starts, servo_of
 
 #: The latencies tried, in ticks.
 MAX_LATENCY_TICKS: Final = 5
@@ -137,7 +137,6 @@ def fit_joint(
     own = held if shown else (*held, "torque_limit")
     residuals, preds, _ = fn(best.as_vector(), best, return_pred_all=True)
     _, half = sysid.calculate_intervals(residuals, res.jac)
-    values = {k: float(best[k].value[0]) for k in NUMBERS}
     pred = preds[0][0] if isinstance(preds[0], list) else preds[0]
     sim_t, sim = pred.times, pred.data[:, 0]
     measured = np.interp(sim_t, prob.t, prob.q_meas[:, c.JOINT_INDEX[joint]])
@@ -146,8 +145,7 @@ def fit_joint(
     # infinite, e.g. at a bound) has none
     free = [k for k in NUMBERS if k not in own]
     sigma = {k: float(h) / 1.96 for k, h in zip(free, half, strict=True) if np.isfinite(h)}
-    servo_fit = JointServo(**values)
-    return JointFit(joint, servo_fit, sigma, ticks, rms, sim_t, measured, sim, shown)
+    return JointFit(joint, servo_of(best), sigma, ticks, rms, sim_t, measured, sim, shown)
 
 
 def identify(

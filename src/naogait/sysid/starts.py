@@ -14,6 +14,8 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any, Final
 
+import numpy as np
+
 from naogait.model.profile import JointServo
 from naogait.sysid.problem import NUMBERS, Problem, cost, parameters, solve
 
@@ -66,26 +68,34 @@ def fit_from_starts(
     if scan:
         scans = [replace(first, torque_limit=f * nom.torque_limit) for f in LIMIT_STARTS]
         short = [solve(parameters(joint, nom, s, held), fn, SCAN_ITERS)[0] for s in scans]
-        tries.append(_servo(min(short, key=lambda p: cost(fn, p))))
+        tries.append(servo_of(min(short, key=lambda p: cost(fn, p))))
     fits = [solve(parameters(joint, nom, s, held), fn, iters) for s in tries]
     best, res = min(fits, key=lambda fit: cost(fn, fit[0]))
     if not test:
         return fn, best, res, True
     # the limit out of reach: a held number is the model's (sysid applies no frozen one)
-    off = replace(_servo(best), torque_limit=LIMIT_OFF * nom.torque_limit)
+    off = replace(servo_of(best), torque_limit=LIMIT_OFF * nom.torque_limit)
     fn_off = prob.with_servo(off).residual_fn(ticks)
     p_off, res_off = solve(parameters(joint, nom, off, (*held, "torque_limit")), fn_off, iters)
     residuals, _, _ = fn(best.as_vector(), best)
-    c_best = cost(fn, best)
+    c_best = float(sum(np.sum(r**2) for r in residuals))  # cost(fn, best), one rollout
     if cost(fn_off, p_off) - c_best >= SHOWN_CHI2 * c_best / sum(r.size for r in residuals):
         return fn, best, res, True
-    unshown = replace(_servo(p_off), torque_limit=nom.torque_limit)  # unpinned: the nominal
+    unshown = replace(servo_of(p_off), torque_limit=nom.torque_limit)  # unpinned: the nominal
     return fn, parameters(joint, nom, unshown, held), res_off, False
 
 
-def _servo(p: Any) -> JointServo:
+def servo_of(p: Any) -> JointServo:
     """A sysid parameter set's numbers."""
     return JointServo(**{k: float(p[k].value[0]) for k in NUMBERS})
 
 
-__all__ = ["LIMIT_OFF", "LIMIT_STARTS", "RESTARTS", "SCAN_ITERS", "SHOWN_CHI2", "fit_from_starts"]
+__all__ = [
+    "LIMIT_OFF",
+    "LIMIT_STARTS",
+    "RESTARTS",
+    "SCAN_ITERS",
+    "SHOWN_CHI2",
+    "fit_from_starts",
+    "servo_of",
+]
