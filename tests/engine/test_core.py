@@ -85,7 +85,7 @@ def test_sideways_and_turning_strides_follow_the_command(
     vy = e.cmd[1]
     for _ in range(1000):
         e.tick(None)
-    T = e.p["step_time"]
+    T = steps.step_time(e.cmd, e.p)  # side_step_time sideways, step_time turning
     a, b = e.steps[-3], e.steps[-1]  # one stride of the same foot
     assert abs(steps.wrap(b[3] - a[3]) - 2 * T * math.radians(turn_deg)) < 1e-9
     if turn_deg == 0.0:
@@ -128,8 +128,9 @@ def test_commands_are_clipped_with_a_warning() -> None:
     assert vx_max < e.p["max_vx"]  # 0.08 m per 0.36-s step: 0.222 m/s, below the 0.3 asked
     assert e.cmd == pytest.approx([vx_max / math.sqrt(2), 0.0, -turn_max / math.sqrt(2)], abs=1e-12)
     assert len(warn) == 4 and "not a number" in warn[1] and "scaled down" in warn[3]
-    # sideways, a stride opens to 0.155 m and closes to 0.088 m: 0.067 m per two steps
-    T = e.p["step_time"]
+    # sideways, a stride opens to 0.155 m and closes to 0.088 m: 0.067 m per two steps of
+    # side_step_time
+    T = e.p["side_step_time"]
     assert len(e.command(0.0, 0.12, 0.0)) == 1 and e.cmd[1] == pytest.approx(0.067 / (2 * T))
 
 
@@ -144,6 +145,45 @@ def test_a_pushed_capture_point_moves_the_next_step() -> None:
     ta, _ = a._foothold()
     tb, _ = b._foothold()
     assert tb[1] > ta[1] + 0.001
+
+
+def test_a_step_is_caught_short_only_from_its_second_tick() -> None:
+    """The foothold asked on a step's first tick is predicted before the step's DCM tracking
+    has moved the ZMP (walking at 0.2 m/s it lies 3-11 cm beyond the step limits there, and
+    within them a tick later): it does not shorten the step. A capture point still beyond
+    them on the next tick does, by two ticks per tick (1e-12 s)."""
+    e = _engine()
+    e.command(0.1, 0.0, 0.0)
+    while len(e.steps) < 4:
+        e.tick(None)
+    assert e.mode == core.WALK and e.t_step == 0.0 and e.T == e.T0
+    out = 1.0 if e.stance == "right" else -1.0  # toward the swing foot
+    e.v[1] += out * 0.6  # a push the widest stance cannot catch
+    assert e._foothold()[1] > core.CATCH_MISS
+    e.tick(None)
+    assert not e.catching and e.T == e.T0
+    e.tick(None)
+    assert e.catching and e.T == pytest.approx(e.T0 - 2 * e.dt, abs=1e-12)
+
+
+def test_sideways_steps_last_side_step_time() -> None:
+    """A step lasts ``step_time`` walking straight or turning and ``side_step_time`` from a
+    sideways command of SIDE_FULL on, linearly between (1e-12 s); the core walks them (each
+    step within the tick it ends on: 0.01 s + 1e-9)."""
+    p = asdict(EngineParams())
+    T, side = p["step_time"], p["side_step_time"]
+    assert side < T
+    assert steps.step_time([0.2, 0.0, 0.5], p) == T
+    half = steps.step_time([0.0, -steps.SIDE_FULL / 2, 0.0], p)
+    assert half == pytest.approx((T + side) / 2, abs=1e-12)
+    assert steps.step_time([0.1, 0.2, 0.0], p) == side
+    e = _engine()
+    e.command(0.0, 0.06, 0.0)
+    for _ in range(600):
+        e.tick(None)
+    durations = [b - a for a, b in pairwise(e.exchanges[2:])]
+    assert len(durations) > 10
+    assert all(side - 1e-9 <= d <= side + e.dt + 1e-9 for d in durations)
 
 
 def test_parameters_are_checked() -> None:

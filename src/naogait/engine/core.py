@@ -17,7 +17,17 @@ the FSRs, the modes — is in docs/engine.md; the step geometry is
 import math
 
 from .pattern import dcm_zmp, lipm_step
-from .steps import MIN_SEPARATION, clip, clip_command, hermite, nominal_step, rot, speed_fix, wrap
+from .steps import (
+    MIN_SEPARATION,
+    clip,
+    clip_command,
+    hermite,
+    nominal_step,
+    rot,
+    speed_fix,
+    step_time,
+    wrap,
+)
 
 GRAVITY = 9.81
 #: The Nao V5's cycle [s] (the DCM's 10 ms): the default tick; the per-tick rates below are
@@ -69,7 +79,7 @@ HORIZON_MIN = 0.02
 #: steps on (in place: the capture point places the step).
 STOP_REACH = 0.02
 STOP_SPEED = 0.08
-#: A step shortened below this share of ``step_time`` caught the robot.
+#: A step shortened below this share of its planned time caught the robot.
 CAUGHT = 0.85
 _SIDES = ("left", "right")
 
@@ -115,7 +125,7 @@ class WalkEngine:
         self.swing_vel = [0.0, 0.0, 0.0]
         self.swing_z = 0.0
         self.t_step = 0.0
-        self.T = self.p["step_time"]
+        self.T = self.T0 = self.p["step_time"]  # this step's time, and as planned [s]
         mid = self._between()
         self.c = [mid[0], mid[1]]
         self.v = [0.0, 0.0]
@@ -199,14 +209,15 @@ class WalkEngine:
         v = [self.cmd[0] + self.speed_fix[0], self.cmd[1] + self.speed_fix[1], self.cmd[2]]
         if self.goal is not None:  # walking to a pose: its own loop closes on the position
             v = list(self.cmd)
-        return nominal_step(swing, st, v, self.p["step_time"], self.p["width"], self.lim)
+        T = step_time(self.cmd, self.p)
+        return nominal_step(swing, st, v, T, self.p["width"], self.lim)
 
     def _offset(self, stance, pose):
         # type: (str, list[float]) -> tuple[float, float]
         """The DCM offset b at the start of a step on the ``stance`` sole at ``pose`` such that
         the command's next two steps repeat (b = (L1 e^(wT) + L2) / (e^(2wT) - 1) with L1, L2
         the ZMP points' steps), in the world."""
-        e = math.exp(self.omega * self.p["step_time"])
+        e = math.exp(self.omega * step_time(self.cmd, self.p))
         other = "left" if stance == "right" else "right"
         f1 = self._nominal(other, pose)
         f2 = self._nominal(stance, f1)
@@ -327,7 +338,8 @@ class WalkEngine:
             self.zmp = self._dcm_zmp(self._between(), STAND_HORIZON)
         self._pattern(dt)
         if self.mode == START and self.phase_t >= self.p["start_time"]:
-            self.mode, self.t_step, self.T = WALK, 0.0, self.p["step_time"]
+            self.mode, self.t_step = WALK, 0.0
+            self.T = self.T0 = step_time(self.cmd, self.p)
             swing = "left" if self.stance == "right" else "right"
             self.swing_pos, self.swing_vel, self.swing_z = list(self.feet[swing]), [0.0] * 3, 0.0
             self.zmp = list(self._point(self.stance, self.feet[self.stance]))
@@ -343,8 +355,10 @@ class WalkEngine:
             target, miss = list(self.swing_pos), 0.0
         else:
             target, miss = self._foothold()
-        self.catching = miss > CATCH_MISS
-        self.caught = self.caught or self.T < CAUGHT * p["step_time"]
+        # not on the step's first tick: its foothold is predicted before the DCM tracking
+        # moves the ZMP, and misses by centimetres that the tracking takes back
+        self.catching = miss > CATCH_MISS and self.t_step > 0.0
+        self.caught = self.caught or self.T < CAUGHT * self.T0
         if self.catching:  # shorten the step: the capture point grows less before the landing
             self.T = max(p["min_step_time"], self.T - 2.0 * dt)
         self.t_step += dt
@@ -411,7 +425,8 @@ class WalkEngine:
         old = self.stance
         self.stance = swing
         self.swing_pos, self.swing_vel, self.swing_z = list(self.feet[old]), [0.0] * 3, 0.0
-        self.t_step, self.T = 0.0, self.p["step_time"]
+        self.t_step = 0.0
+        self.T = self.T0 = step_time(self.cmd, self.p)
         self.zmp = list(self._point(self.stance, self.feet[self.stance]))
         if not moving and self._closed() and self._capturable():
             self.mode, self.phase_t = STOP, 0.0

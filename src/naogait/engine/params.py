@@ -18,6 +18,12 @@ from naogait.files import read_toml, strict_keys
 #: Per field: (lowest, highest) allowed value, and what it is.
 RANGES: Final = {
     "step_time": (0.15, 0.8, "s, one step (single support; the support exchange is instant)"),
+    "side_step_time": (
+        0.15,
+        0.8,
+        "s, one step of a sideways walk (from a sideways command of 0.04 m/s on; slower, "
+        "between it and step_time: docs/engine.md, 'Sideways steps')",
+    ),
     "lift": (0.005, 0.04, "m, the swing foot's lift"),
     "torso_height": (0.27, 0.325, "m, the torso origin above the floor"),
     "width": (0.09, 0.14, "m, the soles' nominal separation (centre to centre)"),
@@ -53,6 +59,7 @@ class EngineParams:
     """The online walk engine's settings (see :data:`RANGES` for each one's unit and range)."""
 
     step_time: float = 0.36
+    side_step_time: float = 0.32
     lift: float = 0.02
     torso_height: float = 0.31
     width: float = 0.12

@@ -12,6 +12,9 @@ SEPARATION_MARGIN = 0.003
 #: step, and the most that may be added [m/s].
 SPEED_GAIN = 0.3
 SPEED_FIX_MAX = 0.05
+#: From this sideways command on [m/s] a step lasts ``side_step_time``; slower, its time goes
+#: linearly from ``step_time`` (at 0) to it (docs/engine.md, "Sideways steps").
+SIDE_FULL = 0.04
 
 
 def rot(yaw, x, y):
@@ -32,16 +35,27 @@ def clip(x, lo, hi):
     return max(lo, min(hi, x))
 
 
+def step_time(cmd, p):
+    # type: (list[float], dict[str, float]) -> float
+    """The time [s] of a step planned for the command ``cmd`` (vx, vy [m/s], turn [rad/s]):
+    ``step_time``, going linearly to ``side_step_time`` as the sideways speed goes to
+    :data:`SIDE_FULL`."""
+    share = min(abs(cmd[1]) / SIDE_FULL, 1.0)
+    return p["step_time"] + share * (p["side_step_time"] - p["step_time"])
+
+
 def clip_command(cmd, p, limits):
     # type: (list[float], dict[str, float], dict[str, float]) -> tuple[list[float], list[str]]
     """A command (vx, vy [m/s], turn [rad/s]) clipped to the engine's speeds ``p`` and to what
     the step ``limits`` allow (a step forward or back at most the forward or backward limit in
-    ``step_time``; a sideways stride opens the stance to the widest separation and
-    closes it to the narrowest; a turning stride turns by twice the turn limit), then scaled
+    ``step_time``; a sideways stride, of ``side_step_time`` steps, opens the stance to the
+    widest separation and closes it to the narrowest; a turning stride turns by twice the turn
+    limit), then scaled
     into the ellipsoid of the three maxima, and a warning per clipped value; a non-finite
     value is 0."""
     T = p["step_time"]
-    vy_max = (limits["separation"] - MIN_SEPARATION - SEPARATION_MARGIN) / (2 * T)
+    side = p["side_step_time"]
+    vy_max = (limits["separation"] - MIN_SEPARATION - SEPARATION_MARGIN) / (2 * side)
     vy_max = min(p["max_vy"], vy_max)
     turn_max = min(p["max_turn"], limits["turn"] / T)
     vx_max = min(p["max_vx"], limits["forward"] / T)
