@@ -50,7 +50,7 @@ CATCH_MISS = 0.01
 #: nominal one (the error then decays at omega (gain - 1)), at most ``ZMP_REACH`` [m] (well
 #: inside the sole: +-7.5 cm, +-4.4 cm about its centroid). docs/engine.md, "DCM tracking".
 DCM_GAIN = (1.2, 1.5)
-ZMP_REACH = (0.03, 0.015)
+ZMP_REACH = (0.05, 0.015)
 #: How fast the engine learns the slow difference between measured and planned CoM, per tick
 #: (a 1-s time constant).
 BIAS_RATE = 0.01
