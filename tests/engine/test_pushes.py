@@ -6,12 +6,17 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import asdict
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from naogait.cli.main import main
+from naogait.engine import pushes
+from naogait.engine.core import WalkEngine
 from naogait.engine.motion import straight
+from naogait.engine.params import EngineParams
 from naogait.engine.run import engine_model, engine_walk
 from naogait.sim.config import SimConfig
 from naogait.sim.controls import add_push
@@ -34,6 +39,30 @@ def test_a_pushed_world_does_not_depend_on_its_neighbours() -> None:
     (alone,) = engine_walk(straight(0.1), span, cfg=cfg, extra=a[None], sim=sim)
     beside = engine_walk(straight(0.1), span, cfg=cfg, worlds=3, extra=np.stack([b, a, c]), sim=sim)
     assert beside[1].final_pose == alone.final_pose and beside[1].fell == alone.fell
+
+
+@pytest.mark.parametrize(("vy", "key"), [(0.0, "step_time"), (0.08, "side_step_time")])
+def test_the_bounds_model_the_steps_the_walk_takes(
+    vy: float, key: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The capturability bounds of a walk take the time of its steps: ``side_step_time`` for
+    a sideways command (exact)."""
+    limits = {"forward": 0.08, "backward": 0.04, "separation": 0.155, "turn": 0.3}
+    e = WalkEngine(asdict(EngineParams()), limits, (0.0207, 0.0057), (0.0113, 0.0, -0.0512))
+    e.command(0.0, vy, 0.0)
+    feet = {"left": [0.0, 0.06, 0.0], "right": [0.0, -0.06, 0.0]}
+    st = {"time": 0.0, "stance": "right", "feet": feet, "xi": [0.0, 0.0], "left": 0.2}
+    times: list[float] = []
+    real = pushes.Pendulum
+
+    def pendulum(mass: float, z_com: float, step_time: float) -> object:
+        times.append(step_time)
+        return real(mass, z_com, step_time)
+
+    monkeypatch.setattr(pushes, "Pendulum", pendulum)
+    m = SimpleNamespace(states=[{**st, "exchange": True}], engines=[e])
+    b = pushes._bounds(m, 0.0, {"left": math.pi / 2}, "measured", 5.3)  # type: ignore[arg-type]
+    assert times == [e.p[key]] and b["left"]["N"] > 0.0
 
 
 @pytest.mark.parametrize(

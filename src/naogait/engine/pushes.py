@@ -25,6 +25,7 @@ from naogait.engine.motion import Command, EngineMotion
 from naogait.engine.params import EngineParams
 from naogait.engine.run import engine_model
 from naogait.engine.shard import WorldPool
+from naogait.engine.steps import step_time
 from naogait.errors import ParameterError
 from naogait.gait.plan_check import DEFAULT_LIMITS
 from naogait.model.inertial import total_mass
@@ -99,8 +100,9 @@ def _bounds(
     swing = "left" if stance == "right" else "right"
     feet = {s: _outline(s, st["feet"][s], sole_name) for s in ("left", "right")}
     support = hull(np.vstack([feet["left"], feet["right"]])) if st["exchange"] else feet[stance]
-    pend = Pendulum(mass, GRAVITY / e.omega**2, e.p["step_time"])
-    first = e.p["step_time"] if st["exchange"] else st["left"]
+    T = step_time(e.cmd, e.p)  # the walk's steps (sideways ones: side_step_time)
+    pend = Pendulum(mass, GRAVITY / e.omega**2, T)
+    first = T if st["exchange"] else st["left"]
     yaws = [st["feet"][s][2] for s in ("left", "right")]
     heading = math.atan2(sum(map(math.sin, yaws)), sum(map(math.cos, yaws)))
     regions = capturable_regions(support, feet[stance], swing, heading, pend, first, DEFAULT_LIMITS)
