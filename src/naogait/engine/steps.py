@@ -50,9 +50,8 @@ def clip_command(cmd, p, limits):
     the step ``limits`` allow (a step forward or back at most the forward or backward limit in
     ``step_time``; a sideways stride, of ``side_step_time`` steps, opens the stance to the
     widest separation and closes it to the narrowest; a turning stride turns by twice the turn
-    limit), then scaled
-    into the ellipsoid of the three maxima, and a warning per clipped value; a non-finite
-    value is 0."""
+    limit), then scaled into the ellipsoid of the three maxima, and a warning per clipped
+    value; a non-finite value is 0."""
     T = p["step_time"]
     side = p["side_step_time"]
     vy_max = (limits["separation"] - MIN_SEPARATION - SEPARATION_MARGIN) / (2 * side)
